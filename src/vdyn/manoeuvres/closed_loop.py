@@ -22,6 +22,7 @@ from vdyn.analysis._model import as_vehicle
 from vdyn.analysis.trim import trim
 from vdyn.manoeuvres.driver import Path, PathDriver, SpeedController
 from vdyn.params.vehicle import Vehicle
+from vdyn.sim.borrow import borrow, keep_alive
 from vdyn.sim.inputs import Inputs
 from vdyn.sim.layout import (
     IN_FX,
@@ -114,6 +115,12 @@ def closed_loop_rk4(s0, utab, vref, dt, nsteps, save_every, pv, tp, tab, fz0, px
     hint = 0
     isave = 0
     status = 0
+    # non-owning views for the right-hand side (no atomic reference counting, vdyn.sim.borrow)
+    s_, k1_, k2_, k3_, k4_, tmp_, wk_, M_, fzw_ = (borrow(s), borrow(k1), borrow(k2), borrow(k3),
+                                                   borrow(k4), borrow(tmp), borrow(wk), borrow(M),
+                                                   borrow(fzw))
+    dummy_, ua_, ub_, uc_ = borrow(dummy), borrow(ua), borrow(ub), borrow(uc)
+    pv_, tp_, tab_ = borrow(pv), borrow(tp), borrow(tab)
     for n in range(nsteps + 1):
         # --- controllers, from the state at the start of the step (zero-order hold)
         fx_add0 = 0.0
@@ -174,20 +181,23 @@ def closed_loop_rk4(s0, utab, vref, dt, nsteps, save_every, pv, tp, tab, fz0, px
                 uu[IN_WIND_DIR] = gust[2]
         save = n % save_every == 0
         if save:
-            evaluate(s, ua, pv, tp, tab, fzw, wk, M, k1, outputs[isave], True)
-            states[isave, :] = s
-            applied[isave, :] = ua
+            evaluate(s_, ua_, pv_, tp_, tab_, fzw_, wk_, M_, k1_, dummy_, True)
+            outputs[isave, :] = dummy_
+            states[isave, :] = s_
+            applied[isave, :] = ua_
             isave += 1
         else:
-            evaluate(s, ua, pv, tp, tab, fzw, wk, M, k1, dummy, False)
+            evaluate(s_, ua_, pv_, tp_, tab_, fzw_, wk_, M_, k1_, dummy_, False)
         if n == nsteps:
             break
-        if not rk4_advance(s, k1, ub, uc, dt, pv, tp, tab, fzw, wk, M, k2, k3, k4, tmp, dummy):
+        if not rk4_advance(s_, k1_, ub_, uc_, dt, pv_, tp_, tab_, fzw_, wk_, M_, k2_, k3_, k4_,
+                           tmp_, dummy_):
             status = 1
             break
-        if abs(s[S_PHI]) > 1.0 or abs(s[S_THETA]) > 1.0:
+        if abs(s_[S_PHI]) > 1.0 or abs(s_[S_THETA]) > 1.0:
             status = 2
             break
+    keep_alive(s, k1, k2, k3, k4, tmp, wk, M, fzw, dummy, ua, ub, uc)
     return states, outputs, applied, isave, status
 
 

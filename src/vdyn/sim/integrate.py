@@ -14,6 +14,7 @@ import math
 import numpy as np
 from numba import njit
 
+from vdyn.sim.borrow import borrow, keep_alive
 from vdyn.sim.layout import N_OUTPUTS, S_PHI, S_THETA
 from vdyn.vehicle.model import evaluate
 from vdyn.vehicle.work import WORK_SIZE
@@ -67,35 +68,43 @@ def rk4_loop(s0, utab, dt, nsteps, save_every, pv, tp, tab, fz0):
     M = np.zeros((6, 6))
     fzw = fz0.copy()
     out = np.empty(N_OUTPUTS)
+    # non-owning views: no atomic reference counting in the loop (see vdyn.sim.borrow)
+    s_, k1_, k2_, k3_, k4_, tmp_ = borrow(s), borrow(k1), borrow(k2), borrow(k3), borrow(k4), \
+        borrow(tmp)
+    u0_, uh_, u1_, wk_, M_, fzw_, out_ = borrow(u0), borrow(uh), borrow(u1), borrow(wk), \
+        borrow(M), borrow(fzw), borrow(out)
+    pv_, tp_, tab_ = borrow(pv), borrow(tp), borrow(tab)
     for c in range(nin):
-        u1[c] = utab[0, c]
+        u1_[c] = utab[0, c]
     isave = 0
     status = 0
     done = 0
     for n in range(nsteps + 1):
         save = n % save_every == 0
         for c in range(nin):
-            u0[c] = u1[c]
-        evaluate(s, u0, pv, tp, tab, fzw, wk, M, k1, out, save)
+            u0_[c] = u1_[c]
+        evaluate(s_, u0_, pv_, tp_, tab_, fzw_, wk_, M_, k1_, out_, save)
         if save:
             for c in range(N_OUTPUTS):
-                outputs[isave, c] = out[c]
+                outputs[isave, c] = out_[c]
             for c in range(ns):
-                states[isave, c] = s[c]
+                states[isave, c] = s_[c]
             isave += 1
         if n == nsteps:
             break
         for c in range(nin):
-            uh[c] = utab[2 * n + 1, c]
-            u1[c] = utab[2 * n + 2, c]
-        ok = rk4_advance(s, k1, uh, u1, dt, pv, tp, tab, fzw, wk, M, k2, k3, k4, tmp, out)
+            uh_[c] = utab[2 * n + 1, c]
+            u1_[c] = utab[2 * n + 2, c]
+        ok = rk4_advance(s_, k1_, uh_, u1_, dt, pv_, tp_, tab_, fzw_, wk_, M_, k2_, k3_, k4_,
+                         tmp_, out_)
         done = n + 1
         if not ok:
             status = 1
             break
-        if abs(s[S_PHI]) > 1.0 or abs(s[S_THETA]) > 1.0:
+        if abs(s_[S_PHI]) > 1.0 or abs(s_[S_THETA]) > 1.0:
             status = 2
             break
+    keep_alive(s, k1, k2, k3, k4, tmp, u0, uh, u1, wk, M, fzw, out)
     return states, outputs, isave, status, done
 
 
