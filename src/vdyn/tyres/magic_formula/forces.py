@@ -66,12 +66,18 @@ def basics(p, fz):
 
 
 @register_jitable
+def mux_peak(p, gs, dfz, dpi):
+    """Peak longitudinal friction coefficient μ_x (4.E13), all the paper mode needs of Fx."""
+    gx = gs * p[L.LGAX]
+    return ((p[L.PDX1] + p[L.PDX2] * dfz) * (1.0 + p[L.PPX3] * dpi + p[L.PPX4] * dpi * dpi)
+            * (1.0 - p[L.PDX3] * gx * gx) * p[L.LMUX])
+
+
+@register_jitable
 def fx_coefficients(p, gs, fz, dfz, dpi):
     """Pure longitudinal-slip coefficients (4.E10–4.E17): (C_x, μ_x, D_x, K_xκ, B_x, S_Hx)."""
-    gx = gs * p[L.LGAX]
     cx = p[L.PCX1] * p[L.LCX]
-    mux = ((p[L.PDX1] + p[L.PDX2] * dfz) * (1.0 + p[L.PPX3] * dpi + p[L.PPX4] * dpi * dpi)
-           * (1.0 - p[L.PDX3] * gx * gx) * p[L.LMUX])
+    mux = mux_peak(p, gs, dfz, dpi)
     dx = mux * fz
     kxk = (fz * (p[L.PKX1] + p[L.PKX2] * dfz) * np.exp(p[L.PKX3] * dfz)
            * (1.0 + p[L.PPX1] * dpi + p[L.PPX2] * dpi * dpi) * p[L.LKX])

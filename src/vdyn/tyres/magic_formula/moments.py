@@ -18,10 +18,11 @@ from vdyn.tyres.magic_formula.forces import EPS, cos_atan, sgn1
 
 @register_jitable
 def aligning(p, kappa, alpha, alpha_s, gs, gamma, fz, dfz, dpi, kya, shy, svy, by, cy,
-             kxk, fy, fx, fy_prime):
+             kxk, fy, fx, fy_prime, combined=True):
     """Aligning moment Mz = −t F_y' + M_zr + s F_x (4.E71) with the combined-slip equivalent
     slips (A54, A55). ``fy_prime`` is F_y' (4.E74); ``fy``/``fx`` the combined forces.
-    Returns (Mz, t, Mzr)."""
+    ``combined`` false (κ = 0, the paper mode): the equivalent slips are α_r, α_t themselves,
+    atan(√(tan²α)) sgn α = α, without the three transcendental calls each. Returns (Mz, t, Mzr)."""
     fz0p = p[L.FNOMIN] * p[L.LFZO]
     gz = gs * p[L.LGAZ]
     r0 = p[L.R0]
@@ -43,9 +44,13 @@ def aligning(p, kappa, alpha, alpha_s, gs, gamma, fz, dfz, dpi, kya, shy, svy, b
                         + (p[L.QDZ10] + p[L.QDZ11] * dfz) * np.abs(gz)) * gz * p[L.LKZC])
           * p[L.LMUY] * cos_a)
     br = p[L.QBZ9] * p[L.LKY] / p[L.LMUY] + p[L.QBZ10] * by * cy
-    kr2 = (kxk / kya_p) ** 2 * kappa * kappa
-    ar_eq = np.arctan(np.sqrt(np.tan(ar) ** 2 + kr2)) * sgn1(ar)
-    at_eq = np.arctan(np.sqrt(np.tan(at) ** 2 + kr2)) * sgn1(at)
+    if combined:
+        kr2 = (kxk / kya_p) ** 2 * kappa * kappa
+        ar_eq = np.arctan(np.sqrt(np.tan(ar) ** 2 + kr2)) * sgn1(ar)
+        at_eq = np.arctan(np.sqrt(np.tan(at) ** 2 + kr2)) * sgn1(at)
+    else:
+        ar_eq = ar
+        at_eq = at
     s = r0 * (p[L.SSZ1] + p[L.SSZ2] * (fy / p[L.FNOMIN]) + (p[L.SSZ3] + p[L.SSZ4] * dfz) * gz) \
         * p[L.LS]
     mzr = dr * cos_atan(br * ar_eq)

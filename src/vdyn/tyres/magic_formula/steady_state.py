@@ -26,7 +26,7 @@ from numba import njit
 from numba.extending import register_jitable
 
 from vdyn.tyres.magic_formula import layout as L
-from vdyn.tyres.magic_formula.forces import basics, fx_pure, fy_pure, gxa, gyk
+from vdyn.tyres.magic_formula.forces import basics, fx_pure, fy_pure, gxa, gyk, mux_peak
 from vdyn.tyres.magic_formula.moments import aligning, overturning, rolling
 
 FLAG_FZ_HIGH, FLAG_FZ_LOW, FLAG_KAPPA, FLAG_ALPHA, FLAG_GAMMA, FLAG_PRESSURE = 1, 2, 4, 8, 16, 32
@@ -102,9 +102,16 @@ def mf_iso(p, kappa, alpha, gamma, fz, vx, fx_cmd, use_kappa, moments=True):
                                                                  use_kappa)
     fz0p, dfz, _ = basics(p, fze)
     alpha_s, gs = star_inputs(p, alpha, gamma)
-    fx0, mux, dx, kxk = fx_pure(p, kappa, gs, fze, dfz, dpi)
     fy0, muy, kya, shy, svy, by, cy = fy_pure(p, alpha_s, gs, fze, dfz, dpi)
-    g_yk, svyk = gyk(p, kappa, alpha_s, gs, fze, dfz, muy)
+    if use_kappa:
+        fx0, mux, dx, kxk = fx_pure(p, kappa, gs, fze, dfz, dpi)
+        g_yk, svyk = gyk(p, kappa, alpha_s, gs, fze, dfz, muy)
+    else:  # paper mode: κ = 0, so G_yκ = 1, S_Vyκ = 0, and of Fx only the peak D_x is used
+        mux = mux_peak(p, gs, dfz, dpi)
+        dx = mux * fze
+        kxk = 0.0 * fze
+        g_yk = 1.0 + 0.0 * fze
+        svyk = 0.0 * fze
     if p[L.VERSION] < 10.0:
         fy0_g0 = fy0
     else:
@@ -122,7 +129,7 @@ def mf_iso(p, kappa, alpha, gamma, fz, vx, fx_cmd, use_kappa, moments=True):
         fy = w * fy0
         fyp = w * fy0_g0
     mz, t, mzr = aligning(p, kappa, alpha, alpha_s, gs, gamma, fze, dfz, dpi, kya, shy, svy,
-                          by, cy, kxk, fy, fx, fyp)
+                          by, cy, kxk, fy, fx, fyp, use_kappa)
     if not use_kappa:
         mz = mz - (1.0 - w) * mzr
     if moments:
@@ -148,7 +155,7 @@ def mf_fy(p, kappa, alpha, gamma, fz, fx_cmd, use_kappa):
     if use_kappa:
         g_yk, svyk = gyk(p, kappa, alpha_s, gs, fze, dfz, muy)
         return sm * (g_yk * fy0 + svyk) * scale
-    dx = fx_pure(p, kappa, gs, fze, dfz, dpi)[2]
+    dx = mux_peak(p, gs, dfz, dpi) * fze
     return sm * _ellipse(fx_cmd, dx, scale)[1] * fy0 * scale
 
 
