@@ -26,7 +26,7 @@ from vdyn.vehicle.packed import ModelOptions, pack
 def _strut(pm, car, s: np.ndarray) -> np.ndarray:
     out = np.zeros(4)
     for i in range(4):
-        _, _, _, _, _, c, cdot = corner(pm.pv, i, 0.0, *s[3:12], 0.0, 0.0)
+        _, _, _, _, _, c, cdot, _, _ = corner(pm.pv, i, 0.0, 1.0, 0.0, *s[3:12], 0.0, 0.0)
         j = i // 2
         k = (car.front_spring, car.rear_spring)[j].rate
         h = (car.front_damper, car.rear_damper)[j].coefficient

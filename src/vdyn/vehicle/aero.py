@@ -30,8 +30,12 @@ from vdyn.vehicle.packed import (
 @njit(cache=True, error_model="numpy", inline="always")
 def aero_forces(pv, u, v, psi, wind_speed, wind_dir):
     """Return (X_W, Y_W, Z_W, L_W, M_W, N_W) on the body, yaw-frame axes, about O."""
-    vrx = u - wind_speed * math.cos(wind_dir - psi)
-    vry = v - wind_speed * math.sin(wind_dir - psi)
+    if wind_speed != 0.0:
+        vrx = u - wind_speed * math.cos(wind_dir - psi)
+        vry = v - wind_speed * math.sin(wind_dir - psi)
+    else:  # still air: the same values without two trigonometric calls
+        vrx = u
+        vry = v
     vr2 = vrx * vrx + vry * vry
     if vr2 == 0.0:
         return 0.0, 0.0, 0.0, 0.0, 0.0, 0.0

@@ -190,36 +190,3 @@ def solve_block(M, wk):
     wk[W_W + 3] = w3
     wk[W_W + 4] = w4
     wk[W_W + 5] = w5
-
-
-@njit(cache=True, error_model="numpy", inline="always")
-def solve_dense6(A, wk, off):
-    """Solve A x = b in place for b = wk[off:off+6] (Gaussian elimination, partial pivoting);
-    A is destroyed, x replaces b."""
-    for k in range(6):
-        p = k
-        big = abs(A[k, k])
-        for r in range(k + 1, 6):
-            if abs(A[r, k]) > big:
-                big = abs(A[r, k])
-                p = r
-        if p != k:
-            for c in range(6):
-                tmp = A[k, c]
-                A[k, c] = A[p, c]
-                A[p, c] = tmp
-            tmp = wk[off + k]
-            wk[off + k] = wk[off + p]
-            wk[off + p] = tmp
-        inv = 1.0 / A[k, k]
-        for r in range(k + 1, 6):
-            f = A[r, k] * inv
-            if f != 0.0:
-                for c in range(k + 1, 6):
-                    A[r, c] -= f * A[k, c]
-                wk[off + r] -= f * wk[off + k]
-    for k in range(5, -1, -1):
-        acc = wk[off + k]
-        for c in range(k + 1, 6):
-            acc -= A[k, c] * wk[off + c]
-        wk[off + k] = acc / A[k, k]

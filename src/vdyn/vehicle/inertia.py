@@ -10,10 +10,10 @@ from __future__ import annotations
 from numba import njit
 
 from vdyn.sim.layout import IN_ROAD_ACC, S_PHI, S_R, S_THETA, S_U, S_ZETA
-from vdyn.vehicle.eom import solve_dense6
 from vdyn.vehicle.packed import (
     P_A, P_AW, P_B, P_BW, P_GP, P_GZ, P_H0, P_IU, P_MU, P_OPT_HX, P_OPT_LAGR, P_T0, P_YP, P_YZ,
 )
+from vdyn.vehicle.solve6 import solve6
 from vdyn.vehicle.work import (
     W_CD, W_DFY, W_F, W_FY, W_FZ, W_IUSED, W_KF, W_MZ, W_SD, W_W, W_WOLD,
 )
@@ -60,6 +60,17 @@ def inertia(pv, wk, s, i):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
+def _update_row(M, wk, row, hg, ri, j1, j2, j3, j4, j5):
+    """Row ``row`` of M −= h g Jᵀ and of the right-hand side += h g r (one wheel)."""
+    wk[W_WOLD + row] += hg * ri
+    M[row, 1] -= hg * j1
+    M[row, 2] -= hg * j2
+    M[row, 3] -= hg * j3
+    M[row, 4] -= hg * j4
+    M[row, 5] -= hg * j5
+
+
+@njit(cache=True, error_model="numpy", inline="always")
 def couple_inertia(s, pv, wk, M):
     """Solve the load-inertia coupling directly (spec §9.1 step 5, "one Newton step on the
     10-unknown system [w, F_z] using the linearity of I_i in w").
@@ -97,14 +108,14 @@ def couple_inertia(s, pv, wk, M):
         j0, j1, j2, j3, j4, j5, c = inertia_row(pv, s, i)
         ri = (c + j0 * wk[W_W] + j1 * wk[W_W + 1] + j2 * wk[W_W + 2] + j3 * wk[W_W + 3]
               + j4 * wk[W_W + 4] + j5 * wk[W_W + 5]) - wk[W_IUSED + i]
-        gs = (g0, g1, g2, g3, g4, g5)
-        js = (j0, j1, j2, j3, j4, j5)
-        for row in range(6):
-            hg = h * gs[row]
-            wk[W_WOLD + row] += hg * ri
-            for col in range(6):
-                M[row, col] -= hg * js[col]
-    solve_dense6(M, wk, W_WOLD)
+        # row by row, written out (J_i0 = 0: the loads do not depend on u̇)
+        _update_row(M, wk, 0, h * g0, ri, j1, j2, j3, j4, j5)
+        _update_row(M, wk, 1, h * g1, ri, j1, j2, j3, j4, j5)
+        _update_row(M, wk, 2, h * g2, ri, j1, j2, j3, j4, j5)
+        _update_row(M, wk, 3, h * g3, ri, j1, j2, j3, j4, j5)
+        _update_row(M, wk, 4, h * g4, ri, j1, j2, j3, j4, j5)
+        _update_row(M, wk, 5, h * g5, ri, j1, j2, j3, j4, j5)
+    solve6(M, wk, W_WOLD)
     for k in range(6):
         wk[W_W + k] += wk[W_WOLD + k]
     drift = 0.0

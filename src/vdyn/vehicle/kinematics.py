@@ -49,13 +49,14 @@ def wheel_geometry(i):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def corner(pv, i, steer_f, u, v, r, zeta, theta, phi, zetad, thetad, phid, road=0.0,
-           road_rate=0.0):
+def corner(pv, i, steer_f, cos_f, sin_f, u, v, r, zeta, theta, phi, zetad, thetad, phid,
+           road=0.0, road_rate=0.0):
     """Kinematics of wheel i, on a road raised by ``road`` (m, up +) under it.
 
     A road rise h lifts the rigid wheel, so the suspension sees the bump ζ_j + h (paper,
-    concluding section: the non-flat road enters through the suspension motion). Returns
-    (δ, φ', V_xw, V_yw, α_kin, c, ċ).
+    concluding section: the non-flat road enters through the suspension motion). ``cos_f``,
+    ``sin_f`` are cos δ_f and sin δ_f of the front steer ``steer_f`` (computed once for both
+    front wheels). Returns (δ, φ', V_xw, V_yw, α_kin, c, ċ, cos δ, sin δ).
     """
     side, j = wheel_geometry(i)
     if j == 0:
@@ -73,11 +74,15 @@ def corner(pv, i, steer_f, u, v, r, zeta, theta, phi, zetad, thetad, phid, road=
         camber += pv[P_CASTOR] * delta
     vx = u - side * pv[P_T0 + j] * r
     vy = v + xi * r + side * pv[P_YZ + j] * zjd + pv[P_YP + j] * phid
-    cd = math.cos(delta)
-    sd = math.sin(delta)
+    if j == 0:
+        cd = cos_f
+        sd = sin_f
+    else:
+        cd = math.cos(delta)
+        sd = math.sin(delta)
     vxw = vx * cd + vy * sd
     vyw = -vx * sd + vy * cd
     alpha = math.atan2(vyw, max(abs(vxw), pv[P_OPT_VMIN]))
     c = pv[P_DL + j] + pv[P_LZ + j] * zj + side * pv[P_LP + j] * phi
     cdot = pv[P_LZ + j] * zjd + side * pv[P_LP + j] * phid
-    return delta, camber, vxw, vyw, alpha, c, cdot
+    return delta, camber, vxw, vyw, alpha, c, cdot, cd, sd

@@ -234,8 +234,9 @@ def evaluate(s, uin, pv, tp, tab, fzw, wk, M, ds, out, fill_out):
     flex = pv[P_OPT_FLEX] > 0.5
     shop = som + 4 if spin else som  # first wheel-hop state (tyre flexibility)
     g = pv[P_G]
-    cdf = 1.0
-    sdf = 0.0
+    steer = uin[IN_STEER]
+    cdf = math.cos(steer)
+    sdf = math.sin(steer)
     for i in range(4):
         j = i // 2
         side = 1.0 if i % 2 == 0 else -1.0
@@ -246,20 +247,13 @@ def evaluate(s, uin, pv, tp, tab, fzw, wk, M, ds, out, fill_out):
             wk[W_HOPD + i] = s[shop + 4 + i]
             road -= s[shop + i]
             road_rate -= s[shop + 4 + i]
-        delta, camb, vxw, vyw, alpha, c, cdot = corner(
-            pv, i, uin[IN_STEER], u, v, r, s[S_ZETA], s[S_THETA], s[S_PHI], s[S_ZETAD],
+        delta, camb, vxw, vyw, alpha, c, cdot, cd, sd = corner(
+            pv, i, steer, cdf, sdf, u, v, r, s[S_ZETA], s[S_THETA], s[S_PHI], s[S_ZETAD],
             s[S_THETAD], s[S_PHID], road, road_rate)
         if relax:
             alpha = s[S_ALPHA + i]
-        if i == 0:
-            cdf = math.cos(delta)
-            sdf = math.sin(delta)
-        if j == 0:
-            wk[W_CD + i] = cdf
-            wk[W_SD + i] = sdf
-        else:
-            wk[W_CD + i] = math.cos(delta)
-            wk[W_SD + i] = math.sin(delta)
+        wk[W_CD + i] = cd
+        wk[W_SD + i] = sd
         wk[W_DELTA + i] = delta
         wk[W_CAMB + i] = camb
         wk[W_VXW + i] = vxw
