@@ -38,8 +38,8 @@ def _simulate(args: argparse.Namespace) -> int:
         inputs = Inputs(steering_wheel=inputs.steer)
     car = vdyn.load_vehicle(args.vehicle)
     res = vdyn.simulate(car, inputs, args.duration, speed=args.speed_kph / 3.6, dt=args.dt,
-                        fidelity=args.fidelity, method=args.method,
-                        options=vdyn.ModelOptions(fidelity=args.fidelity,
+                        fidelity=args.fidelity, method=args.method, rtol=args.rtol,
+                        atol=args.atol, options=vdyn.ModelOptions(fidelity=args.fidelity,
                                                   relaxation=args.relaxation))
     out = Path(args.out)
     if out.suffix == ".parquet":
@@ -120,8 +120,13 @@ def build_parser(argv: Sequence[str] | None = None) -> argparse.ArgumentParser:
     s.add_argument("--fidelity", choices=("corrected", "paper", "lagrangian"),
                    default="corrected")
     s.add_argument("--relaxation", action="store_true", help="first-order tyre lag states")
-    s.add_argument("--method", default="rk4", help="rk4 (compiled) or a solve_ivp method")
-    s.add_argument("--dt", type=float, default=1e-3, help="RK4 step / output interval [s]")
+    s.add_argument("--method", default="rk4",
+                   help="rk4 or dopri5 (compiled fixed step / adaptive), or a solve_ivp method "
+                        "(RK45, RK23, DOP853, Radau, BDF, LSODA)")
+    s.add_argument("--dt", type=float, default=1e-3,
+                   help="RK4 step; adaptive methods: output interval and input resolution*2 [s]")
+    s.add_argument("--rtol", type=float, default=1e-8, help="adaptive methods: relative tolerance")
+    s.add_argument("--atol", type=float, default=1e-10, help="adaptive methods: absolute tolerance")
     s.add_argument("--axes", choices=("paper", "iso8855"), default="paper")
     s.add_argument("--out", default="simulation.csv", help="output .csv or .parquet")
     s.add_argument("--plots", metavar="DIR", help="also write PNG plots into DIR")

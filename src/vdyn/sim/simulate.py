@@ -13,6 +13,7 @@ import numpy as np
 from vdyn.params.loader import load_vehicle
 from vdyn.params.vehicle import Vehicle
 from vdyn.sim.inputs import Inputs
+from vdyn.sim.adaptive import STATUS_STEP_TOO_SMALL, STATUS_TOO_MANY_EVALUATIONS, dopri5_loop
 from vdyn.sim.integrate import STATUS_DIVERGED, STATUS_OUT_OF_RANGE, rk4_loop, solve_ivp_run
 from vdyn.sim.layout import (
     IN_STEER,
@@ -30,6 +31,8 @@ from vdyn.vehicle.packed import ModelOptions, PackedModel, pack
 from vdyn.vehicle.work import WORK_SIZE
 
 IVP_METHODS = ("RK45", "RK23", "DOP853", "Radau", "BDF", "LSODA")
+COMPILED_METHODS = ("rk4", "dopri5")
+MAX_RHS = 50_000_000  # dopri5: stop a run that needs more right-hand sides than this
 LIFT_LOAD = 1.0  # N: a wheel carrying less has lifted (loads are floored smoothly at 0)
 LARGE_ANGLE = 0.15  # rad: beyond this roll or pitch the small-angle model is not valid
 
@@ -157,8 +160,10 @@ def simulate(vehicle: Vehicle | str | Path, inputs: Inputs | None = None, t_end:
 
     The run starts at forward speed ``speed`` (m/s) on straight, level road in static
     equilibrium (unless ``initial_state`` is given). ``method="rk4"`` is the compiled fixed step
-    (``dt``, default 1 ms); any of :data:`IVP_METHODS` uses scipy's ``solve_ivp`` with ``rtol``,
-    ``atol`` (outputs on the grid of ``dt * save_every``). A run that diverges or leaves the
+    (``dt``, default 1 ms); ``"dopri5"`` the compiled adaptive Dormand–Prince 5(4)
+    (:mod:`vdyn.sim.adaptive`, scipy's RK45 algorithm without Python per step; inputs resolved to
+    ``dt/2``); any of :data:`IVP_METHODS` uses scipy's ``solve_ivp``. The adaptive methods
+    control the error with ``rtol``, ``atol`` and save on the grid of ``dt * save_every``. A run that diverges or leaves the
     model's range stops early and keeps what was computed (``result.status``); validity events
     (wheel lift, large angles, low speed) are listed in ``result.events``.
     """
@@ -170,8 +175,12 @@ def simulate(vehicle: Vehicle | str | Path, inputs: Inputs | None = None, t_end:
         raise SimulationError(f"dt = {dt!r} s: must be in (0, 0.05]")
     if not (isinstance(save_every, int) and save_every >= 1):
         raise SimulationError(f"save_every = {save_every!r}: must be an integer ≥ 1")
-    if method != "rk4" and method not in IVP_METHODS:
-        raise SimulationError(f"method = {method!r}: use 'rk4' or one of {IVP_METHODS}")
+    if method not in COMPILED_METHODS and method not in IVP_METHODS:
+        raise SimulationError(f"method = {method!r}: use one of {COMPILED_METHODS} (compiled) "
+                              f"or of {IVP_METHODS} (scipy)")
+    if method != "rk4" and not (math.isfinite(rtol) and rtol > 0 and math.isfinite(atol)
+                                and atol > 0):
+        raise SimulationError(f"rtol = {rtol!r}, atol = {atol!r}: must be positive and finite")
     pm = model_for(veh, fidelity, options)
     layout = layout_for(pm.options)
     nsteps = int(round(t_end / dt))
@@ -188,6 +197,20 @@ def simulate(vehicle: Vehicle | str | Path, inputs: Inputs | None = None, t_end:
     if method == "rk4":
         raw = rk4_loop(s0, utab, dt, nsteps, save_every, pm.pv, pm.tp, pm.tab, fz0)
         time, states, outputs, uin, code, msg, nrhs = finish_rk4(raw, utab, dt, save_every)
+    elif method == "dopri5":
+        t_eval = np.arange(0, nsteps + 1, save_every) * dt
+        states, outputs, nsave, status, nrhs, _, _, t_reached = dopri5_loop(
+            s0, utab, dt / 2, t_eval, rtol, atol, np.inf, MAX_RHS, pm.pv, pm.tp, pm.tab, fz0)
+        time, states, outputs = t_eval[:nsave], states[:nsave], outputs[:nsave]
+        uin = utab[0:utab.shape[0]:2 * save_every][:nsave]
+        code = "ok" if status == 0 else ("out_of_range" if status == STATUS_OUT_OF_RANGE
+                                         else "diverged")
+        msg = "reached t_end" if status == 0 else f"stopped at t = {t_reached:.4f} s: " + {
+            STATUS_OUT_OF_RANGE: "roll or pitch beyond 1 rad",
+            STATUS_STEP_TOO_SMALL: "step size below 10 ulp of t (stiff or diverging)",
+            STATUS_TOO_MANY_EVALUATIONS: f"more than {MAX_RHS} right-hand sides",
+        }.get(status, "state became non-finite")
+        nrhs = int(nrhs)
     else:
         t_eval = np.arange(0, nsteps + 1, save_every) * dt
 

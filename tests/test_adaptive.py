@@ -1,0 +1,111 @@
+"""The compiled adaptive integrator (method "dopri5", vdyn.sim.adaptive).
+
+It implements scipy's RK45 algorithm (same pair, error norm, controller, initial step and dense
+output) in compiled code, so on the same right-hand side it must take the same steps and agree
+with scipy to within the error tolerance; it must converge to the fixed-step solution as the
+tolerance tightens, and stop cleanly (results kept) when a run leaves the model's range."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+
+import vdyn
+from conftest import replace
+from vdyn.sim.adaptive import dopri5_loop, inputs_at
+from vdyn.sim.layout import N_OUTPUTS
+from vdyn.sim.simulate import equilibrium_state, model_for
+from vdyn.vehicle.model import evaluate
+from vdyn.vehicle.work import WORK_SIZE
+
+SINE = vdyn.Inputs(steer=lambda t: 0.03 * np.sin(2 * np.pi * 0.5 * (t - 0.5)) * (t > 0.5))
+
+
+def test_inputs_are_interpolated_linearly_between_table_rows() -> None:
+    """Inputs between rows are the linear interpolant (exact to rounding for a linear ramp), and
+    clamp to the last row beyond the table."""
+    du = 0.01
+    t = np.arange(11) * du
+    utab = np.column_stack([3.0 * t - 1.0, -t * t])
+    u = np.empty(2)
+    for tq in (0.0, 0.013, 0.0555, 0.1):
+        inputs_at(utab, du, tq, u)
+        assert u[0] == pytest.approx(3.0 * tq - 1.0, abs=1e-14)
+    inputs_at(utab, du, 0.0555, u)
+    assert u[1] == pytest.approx(-(0.05 ** 2 + 0.55 * (0.06 ** 2 - 0.05 ** 2)), abs=1e-14)
+    inputs_at(utab, du, 5.0, u)
+    np.testing.assert_array_equal(u, utab[-1])
+
+
+@pytest.mark.parametrize("vehicle", ["default", "suv"])
+def test_same_steps_and_solution_as_scipy_rk45(vehicle: str) -> None:
+    """On the same right-hand side (same interpolated inputs) the compiled loop and scipy's RK45
+    take the same steps: the evaluation counts agree to 2 % (the load loop's warm start makes
+    the right-hand side differ at the 1e-9 level, which can flip a marginal step decision) and
+    the states agree within 20 × the local tolerance (atol + rtol |y|), the size of the global
+    error both carry."""
+    car = vdyn.load_vehicle(vehicle)
+    pm = model_for(car)
+    dt, n = 1e-3, 4000
+    utab = SINE.sample(np.arange(2 * n + 1) * dt / 2, car.steering.ratio)
+    s0, fz0 = equilibrium_state(car, pm, 25.0, utab[0])
+    t_save = np.arange(0, n + 1, 50) * dt
+    rtol, atol = 1e-7, 1e-9
+    states, _, nsave, status, nfev, nacc, _, _ = dopri5_loop(
+        s0, utab, dt / 2, t_save, rtol, atol, np.inf, 10 ** 7, pm.pv, pm.tp, pm.tab, fz0)
+    assert status == 0 and nsave == t_save.size
+    wk, M, fzw = np.zeros(WORK_SIZE), np.zeros((6, 6)), fz0.copy()
+    out, ds, u = np.empty(N_OUTPUTS), np.empty(s0.size), np.empty(utab.shape[1])
+
+    def f(t: float, y: np.ndarray) -> np.ndarray:
+        inputs_at(utab, dt / 2, t, u)
+        evaluate(np.ascontiguousarray(y), u, pm.pv, pm.tp, pm.tab, fzw, wk, M, ds, out, False)
+        return ds.copy()
+
+    sol = solve_ivp(f, (0.0, t_save[-1]), s0, method="RK45", t_eval=t_save, rtol=rtol,
+                    atol=atol)
+    own_steps = nfev - t_save.size - 1  # less the outputs at saved points and the initial step
+    assert abs(own_steps - sol.nfev) <= 0.02 * sol.nfev
+    tol = atol + rtol * np.abs(sol.y.T)
+    assert np.all(np.abs(states - sol.y.T) <= 20 * tol + 1e-12)
+    assert nacc > 50
+
+
+def test_converges_to_the_fixed_step_solution() -> None:
+    """With rtol 1e-10 the adaptive run equals the 1 ms RK4 run to 1e-6 of each signal's range
+    (RK4's own error is ~1e-8 of it, spec §9.2), and it needs far fewer right-hand sides than
+    the fixed step at a loose tolerance."""
+    car = vdyn.load_vehicle("default")
+    a = vdyn.simulate(car, SINE, 3.0, speed=25.0)
+    b = vdyn.simulate(car, SINE, 3.0, speed=25.0, method="dopri5", rtol=1e-10, atol=1e-12)
+    assert b.success and b.method == "dopri5"
+    np.testing.assert_array_equal(a.time, b.time)
+    for name in ("yaw_rate", "roll", "lateral_acceleration", "load_fl", "slip_angle_rr"):
+        scale = np.max(np.abs(a[name]))
+        assert np.max(np.abs(a[name] - b[name])) <= 1e-6 * scale, name
+    loose = vdyn.simulate(car, SINE, 3.0, speed=25.0, method="dopri5", rtol=1e-6, atol=1e-8,
+                          save_every=100)
+    assert loose.success and loose.rhs_evaluations < a.rhs_evaluations / 10
+
+
+def test_out_of_range_run_stops_and_keeps_results() -> None:
+    """The unstable car of test_simulation's divergence test: the adaptive run stops (status
+    'diverged' or 'out_of_range', a message with the time) and keeps finite results."""
+    car = vdyn.load_vehicle("default")
+    car = replace(car, anti_roll_bars={"front": 0.0, "rear": 0.0},
+                  front_spring={"rate": 200.0}, rear_spring={"rate": 200.0})
+    res = vdyn.simulate(car, vdyn.Inputs(steer=0.2), 10.0, speed=30.0, method="dopri5",
+                        options=vdyn.ModelOptions(gravity_roll=True), rtol=1e-6, atol=1e-8)
+    assert not res.success
+    assert res.status in ("diverged", "out_of_range")
+    assert "stopped at t =" in res.message
+    assert 10 < len(res.time) < 10001
+    assert np.all(np.isfinite(res.states))
+
+
+def test_tolerance_errors() -> None:
+    car = vdyn.load_vehicle("default")
+    for kwargs in ({"rtol": 0.0}, {"atol": -1.0}, {"rtol": float("nan")}):
+        with pytest.raises(vdyn.SimulationError, match="rtol"):
+            vdyn.simulate(car, None, 1.0, method="dopri5", **kwargs)
