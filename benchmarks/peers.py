@@ -50,6 +50,8 @@ T_END = 10.0
 DT = 1e-3
 RTOL, ATOL = 1e-6, 1e-8
 ADAPTIVE = ("RK45", "RK23", "DOP853", "LSODA")
+# vdyn's own compiled Dormand-Prince 5(4) (scipy's RK45 algorithm in numba) competes too
+VDYN_ADAPTIVE = ("dopri5",) + ADAPTIVE
 MANOEUVRES = {
     "sine_steer": batch.SineSteer(speed=SPEED, amplitude=0.02, frequency=0.5, duration=T_END),
     "step_steer": batch.StepSteer(speed=SPEED, amplitude=0.02, t_start=1.0, ramp_time=0.1,
@@ -220,17 +222,30 @@ def peer_section(car, peer: Peer | None, repeat: int) -> None:  # noqa: ANN001
         print(f"{mname + ' rk4 1 ms':30s} {T_END / w_v:10.1f} {res.rhs_evaluations:9d} "
               f"{T_END / w_p:10.2f} {n_p:9d}  ratio: {w_p / w_v:.1f}")
         best_v = best_p = None
-        for meth in ADAPTIVE:  # a method that fails is left out of "best"
-            w, r = timed(lambda man=man, meth=meth: vdyn_run(car, man, meth), 1)
+        runs_v: dict[str, tuple[float, int]] = {}
+        runs_p: dict[str, tuple[float, int]] = {}
+        for meth in VDYN_ADAPTIVE:  # a method that fails is left out of "best"
+            w, r = timed(lambda man=man, meth=meth: vdyn_run(car, man, meth),
+                         repeat if meth == "dopri5" else 1)
+            if r.success:
+                runs_v[meth] = (w, r.rhs_evaluations)
             if r.success and (best_v is None or w < best_v[0]):
                 best_v = (w, r.rhs_evaluations, meth)
+        for meth in ADAPTIVE:
             try:
                 w, (nf, _) = timed(lambda man=man, meth=meth: peer.ivp(man, meth), 1)
             except RuntimeError as exc:
                 print(f"  {exc}")
                 continue
+            runs_p[meth] = (w, nf)
             if best_p is None or w < best_p[0]:
                 best_p = (w, nf, meth)
+        if "dopri5" in runs_v and "RK45" in runs_p:  # one algorithm, one set of settings
+            (wv, nv), (wp, nfp) = runs_v["dopri5"], runs_p["RK45"]
+            label = f"{mname} RK45 algorithm"
+            print(f"{label:30s} {T_END / wv:10.1f} {nv:9d} {T_END / wp:10.2f} {nfp:9d}  "
+                  f"ratio: {wp / wv:.1f}  (vdyn dopri5 compiled, peer scipy RK45; "
+                  f"rtol {RTOL:g}, atol {ATOL:g})")
         if best_v is None or best_p is None:
             print(f"{mname} adaptive: no method succeeded for {'vdyn' if best_v is None else 'peer'}")
             continue

@@ -202,3 +202,24 @@ def test_settings_pass_through_like_simulate(car: vdyn.Vehicle) -> None:
     corr = batch.sweep(car, man, grid, metrics=["max_roll"], progress=False, dt=2e-3,
                        save_every=2)
     assert not np.array_equal(corr["max_roll"], df["max_roll"])
+
+
+def test_adaptive_method_reaches_every_variant(car: vdyn.Vehicle) -> None:
+    """``method="dopri5"`` with its tolerances reaches every variant as it reaches
+    ``vdyn.simulate``: the metrics equal the single runs with the same arguments exactly (the
+    same compiled adaptive loop on identical inputs), and the reported method is dopri5."""
+    man = batch.SineSteer(speed=22.0, amplitude=0.03, frequency=0.7, duration=1.5)
+    grid = batch.Grid(values={"front_spring.rate": [2.0e4, 3.0e4]})
+    kw = {"method": "dopri5", "rtol": 1e-7, "atol": 1e-9, "save_every": 10}
+    df = batch.sweep(car, man, grid, metrics=["max_roll", "max_yaw_rate"], progress=False,
+                     n_jobs=2, **kw)
+    assert list(df["status"]) == ["ok", "ok"]
+    for row in df.itertuples(index=False):
+        veh = dataclasses.replace(car, front_spring=dataclasses.replace(car.front_spring,
+                                                                        rate=row[1]))
+        ref = vdyn.simulate(veh, man.inputs(), man.duration, speed=man.speed, **kw)
+        assert ref.method == "dopri5"
+        assert row.max_roll == batch.METRICS["max_roll"](ref)
+        assert row.max_yaw_rate == batch.METRICS["max_yaw_rate"](ref)
+    with pytest.raises(batch.SweepError, match="method"):
+        batch.sweep(car, man, grid, progress=False, method="euler")

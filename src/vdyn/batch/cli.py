@@ -58,7 +58,12 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
     p.add_argument("--scheduler", help="Dask scheduler address, e.g. tcp://host:8786")
     p.add_argument("--n-jobs", type=int, help="threads (local) or local Dask workers")
     p.add_argument("--chunk-size", type=int, help="variants per Dask task")
-    p.add_argument("--dt", type=float, default=1e-3, help="RK4 step, s (default 0.001)")
+    p.add_argument("--dt", type=float, default=1e-3,
+                   help="RK4 step; dopri5: output interval, s (default 0.001)")
+    p.add_argument("--method", choices=("rk4", "dopri5"), default="rk4",
+                   help="compiled fixed-step RK4 or adaptive Dormand-Prince 5(4)")
+    p.add_argument("--rtol", type=float, default=1e-6, help="dopri5 relative tolerance")
+    p.add_argument("--atol", type=float, default=1e-8, help="dopri5 absolute tolerance")
     p.add_argument("--fidelity", choices=("corrected", "paper"), default="corrected")
     p.add_argument("--on-invalid", choices=("raise", "record"), default="raise")
     p.add_argument("--no-progress", action="store_true")
@@ -141,6 +146,7 @@ def run(args: argparse.Namespace) -> int:
         df = sweep(args.vehicle, man, variations, metrics=metrics, n_jobs=args.n_jobs,
                    store=out / "histories" if args.store else None, engine=args.engine,
                    scheduler=args.scheduler, chunk_size=args.chunk_size, dt=args.dt,
+                   method=args.method, rtol=args.rtol, atol=args.atol,
                    fidelity=args.fidelity, on_invalid=args.on_invalid,
                    progress=not args.no_progress)
     except (SweepError, ParameterError, ManoeuvreError, MetricError, ValueError,

@@ -24,9 +24,13 @@ from vdyn.batch.metrics import Metric
 from vdyn.batch.variations import apply_variant
 from vdyn.params.schema import ParameterError
 from vdyn.params.vehicle import Vehicle
+from vdyn.sim.adaptive import dopri5_loop
 from vdyn.sim.integrate import rk4_loop
 from vdyn.sim.result import SimulationResult
-from vdyn.sim.simulate import _events, equilibrium_state, finish_rk4, layout_for, model_for
+from vdyn.sim.simulate import (
+    MAX_RHS, _events, equilibrium_state, finish_dopri5, finish_rk4, layout_for, model_for,
+    save_times,
+)
 from vdyn.tyres.registry import TyreSpecError
 from vdyn.vehicle.packed import ModelOptions
 
@@ -40,6 +44,13 @@ def rk4_nogil(s0, utab, dt, nsteps, save_every, pv, tp, tab, fz0):  # pragma: no
     return rk4_loop(s0, utab, dt, nsteps, save_every, pv, tp, tab, fz0)
 
 
+@njit(nogil=True, cache=True)
+def dopri5_nogil(s0, utab, du, t_save, rtol, atol, max_step, max_rhs, pv, tp, tab,
+                 fz0):  # pragma: no cover - compiled
+    """:func:`~vdyn.sim.adaptive.dopri5_loop` with the GIL released."""
+    return dopri5_loop(s0, utab, du, t_save, rtol, atol, max_step, max_rhs, pv, tp, tab, fz0)
+
+
 @dataclass(frozen=True, kw_only=True)
 class RunSettings:
     """Integration settings shared by every variant (as in :func:`vdyn.simulate`)."""
@@ -49,10 +60,18 @@ class RunSettings:
     fidelity: str = "corrected"
     options: ModelOptions | None = None
     failing_events: tuple[str, ...] = FAILING_EVENTS
+    method: str = "rk4"  # or "dopri5": compiled adaptive, outputs every dt·save_every
+    rtol: float = 1e-6
+    atol: float = 1e-8
 
     def __post_init__(self) -> None:
         if not (math.isfinite(self.dt) and 0 < self.dt <= 0.05):
             raise ValueError(f"dt = {self.dt!r} s: must be in (0, 0.05]")
+        if self.method not in ("rk4", "dopri5"):
+            raise ValueError(f"method = {self.method!r}: use 'rk4' or 'dopri5'")
+        if not (self.rtol > 0 and self.atol > 0 and math.isfinite(self.rtol)
+                and math.isfinite(self.atol)):
+            raise ValueError(f"rtol = {self.rtol!r}, atol = {self.atol!r}: must be positive")
         if not (isinstance(self.save_every, int) and self.save_every >= 1):
             raise ValueError(f"save_every = {self.save_every!r}: must be an integer ≥ 1")
 
@@ -81,19 +100,25 @@ class InputCache:
 def simulate_variant(veh: Vehicle, man: Manoeuvre, settings: RunSettings,
                      cache: InputCache | None = None) -> SimulationResult:
     """Simulate one variant exactly as ``vdyn.simulate(veh, man.inputs(), man.duration,
-    speed=man.speed, dt=..., fidelity=..., options=..., save_every=...)`` does (RK4 path)."""
+    speed=man.speed, dt=..., fidelity=..., options=..., save_every=..., method=..., rtol=...,
+    atol=...)`` does (compiled RK4 or dopri5 path)."""
     dt, se = settings.dt, settings.save_every
     pm = model_for(veh, settings.fidelity, settings.options)
     layout = layout_for(pm.options)
     nsteps = int(round(man.duration / dt))
     utab = (cache or InputCache()).get(man, veh.steering.ratio, dt)
     s0, fz0 = equilibrium_state(veh, pm, man.speed, utab[0])
-    raw = rk4_nogil(s0, utab, dt, nsteps, se, pm.pv, pm.tp, pm.tab, fz0)
-    time, states, outputs, uin, code, msg, nrhs = finish_rk4(raw, utab, dt, se)
+    if settings.method == "dopri5":
+        raw = dopri5_nogil(s0, utab, dt / 2, save_times(nsteps, dt, se), settings.rtol,
+                           settings.atol, np.inf, MAX_RHS, pm.pv, pm.tp, pm.tab, fz0)
+        time, states, outputs, uin, code, msg, nrhs = finish_dopri5(raw, utab, dt, se)
+    else:
+        raw = rk4_nogil(s0, utab, dt, nsteps, se, pm.pv, pm.tp, pm.tab, fz0)
+        time, states, outputs, uin, code, msg, nrhs = finish_rk4(raw, utab, dt, se)
     return SimulationResult(
         time=time, states=states, inputs=uin, outputs=outputs, layout=layout, status=code,
         message=msg, events=_events(time, states, outputs, pm.options.min_slip_speed),
-        vehicle=veh.name, fidelity=pm.options.fidelity, method="rk4",
+        vehicle=veh.name, fidelity=pm.options.fidelity, method=settings.method,
         rhs_evaluations=nrhs, meta={"dt": dt, "speed": man.speed, "options": pm.options},
     )
 

@@ -123,14 +123,17 @@ def sweep(vehicle: Vehicle | str | Path, manoeuvre: Manoeuvre | str,
           client: Any = None, chunk_size: int | None = None, dt: float = 1e-3,
           save_every: int = 1, fidelity: str = "corrected", options: Any = None,
           on_invalid: str = "raise", failing_events: Sequence[str] = FAILING_EVENTS,
-          progress: bool | ProgressCallback = True) -> pd.DataFrame:
+          progress: bool | ProgressCallback = True, method: str = "rk4", rtol: float = 1e-6,
+          atol: float = 1e-8) -> pd.DataFrame:
     """Simulate every variant of ``vehicle`` in ``variations`` through ``manoeuvre``.
 
     ``variations``: :class:`Grid`, :class:`Samples`, :class:`RandomSampling` or a DataFrame
     whose columns are parameter paths (``"front_spring.rate"``, ``"manoeuvre.speed"`` …, SI
     values). ``metrics``: names from :data:`vdyn.batch.METRICS`. Each variant runs exactly as
     ``vdyn.simulate(variant, man.inputs(), man.duration, speed=man.speed, dt=dt,
-    fidelity=fidelity, options=options, save_every=save_every)``.
+    fidelity=fidelity, options=options, save_every=save_every, method=method, rtol=rtol,
+    atol=atol)``: ``method="rk4"`` (fixed step ``dt``) or ``"dopri5"`` (compiled adaptive,
+    error tolerances ``rtol``/``atol``, outputs every ``dt·save_every``).
 
     ``engine="local"`` uses ``n_jobs`` threads (default: all cores); ``engine="dask"`` runs
     chunks of ``chunk_size`` variants on a Dask cluster: ``client`` if given, else the scheduler
@@ -155,8 +158,12 @@ def sweep(vehicle: Vehicle | str | Path, manoeuvre: Manoeuvre | str,
     clash = set(table.columns) & ({"variant", *STATUS_COLUMNS} | {m.name for m in mets})
     if clash:
         raise SweepError(f"parameter columns {sorted(clash)} clash with result columns")
-    settings = RunSettings(dt=dt, save_every=save_every, fidelity=fidelity, options=options,
-                           failing_events=tuple(failing_events))
+    try:
+        settings = RunSettings(dt=dt, save_every=save_every, fidelity=fidelity, options=options,
+                               failing_events=tuple(failing_events), method=method, rtol=rtol,
+                               atol=atol)
+    except ValueError as exc:
+        raise SweepError(str(exc)) from None
     rows = _rows_of(table)
     if on_invalid == "raise":
         _prevalidate(veh, man, rows)

@@ -126,6 +126,26 @@ def finish_rk4(raw: tuple, utab: np.ndarray, dt: float, save_every: int) -> tupl
     return time, states, outputs, uin, code, msg, 4 * done + 1
 
 
+def save_times(nsteps: int, dt: float, save_every: int) -> np.ndarray:
+    """The output grid of an adaptive run: every ``save_every`` steps of ``dt``."""
+    return np.arange(0, nsteps + 1, save_every) * dt
+
+
+def finish_dopri5(raw: tuple, utab: np.ndarray, dt: float, save_every: int) -> tuple:
+    """As :func:`finish_rk4` for :func:`~vdyn.sim.adaptive.dopri5_loop`'s return value."""
+    states, outputs, nsave, status, nrhs, _, _, t_reached = raw
+    time = np.arange(nsave) * dt * save_every
+    uin = utab[0:utab.shape[0]:2 * save_every][:nsave]
+    code = "ok" if status == 0 else ("out_of_range" if status == STATUS_OUT_OF_RANGE
+                                     else "diverged")
+    msg = "reached t_end" if status == 0 else f"stopped at t = {t_reached:.4f} s: " + {
+        STATUS_OUT_OF_RANGE: "roll or pitch beyond 1 rad",
+        STATUS_STEP_TOO_SMALL: "step size below 10 ulp of t (stiff or diverging)",
+        STATUS_TOO_MANY_EVALUATIONS: f"more than {MAX_RHS} right-hand sides",
+    }.get(status, "state became non-finite")
+    return time, states[:nsave], outputs[:nsave], uin, code, msg, int(nrhs)
+
+
 def _events(time: np.ndarray, states: np.ndarray, outputs: np.ndarray,
             min_slip_speed: float) -> tuple[ValidityEvent, ...]:
     ev: list[ValidityEvent] = []
@@ -198,21 +218,11 @@ def simulate(vehicle: Vehicle | str | Path, inputs: Inputs | None = None, t_end:
         raw = rk4_loop(s0, utab, dt, nsteps, save_every, pm.pv, pm.tp, pm.tab, fz0)
         time, states, outputs, uin, code, msg, nrhs = finish_rk4(raw, utab, dt, save_every)
     elif method == "dopri5":
-        t_eval = np.arange(0, nsteps + 1, save_every) * dt
-        states, outputs, nsave, status, nrhs, _, _, t_reached = dopri5_loop(
-            s0, utab, dt / 2, t_eval, rtol, atol, np.inf, MAX_RHS, pm.pv, pm.tp, pm.tab, fz0)
-        time, states, outputs = t_eval[:nsave], states[:nsave], outputs[:nsave]
-        uin = utab[0:utab.shape[0]:2 * save_every][:nsave]
-        code = "ok" if status == 0 else ("out_of_range" if status == STATUS_OUT_OF_RANGE
-                                         else "diverged")
-        msg = "reached t_end" if status == 0 else f"stopped at t = {t_reached:.4f} s: " + {
-            STATUS_OUT_OF_RANGE: "roll or pitch beyond 1 rad",
-            STATUS_STEP_TOO_SMALL: "step size below 10 ulp of t (stiff or diverging)",
-            STATUS_TOO_MANY_EVALUATIONS: f"more than {MAX_RHS} right-hand sides",
-        }.get(status, "state became non-finite")
-        nrhs = int(nrhs)
+        raw = dopri5_loop(s0, utab, dt / 2, save_times(nsteps, dt, save_every), rtol, atol,
+                          np.inf, MAX_RHS, pm.pv, pm.tp, pm.tab, fz0)
+        time, states, outputs, uin, code, msg, nrhs = finish_dopri5(raw, utab, dt, save_every)
     else:
-        t_eval = np.arange(0, nsteps + 1, save_every) * dt
+        t_eval = save_times(nsteps, dt, save_every)
 
         def inputs_fn(t: float) -> np.ndarray:
             return inputs.sample(np.array([t]), veh.steering.ratio)[0]
