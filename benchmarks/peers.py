@@ -280,7 +280,11 @@ def batch_section(car, repeat: int) -> None:  # noqa: ANN001
         batch.sweep(veh, batch.SineSteer(duration=0.05),
                     batch.Samples(rows=[{"body.sprung_mass": 800.0}]), progress=False)
         ref = None
-        for dt, per_job in ((1e-3, 8), (5e-3, 32), (1e-2, 64)):
+        configs = (("rk4 dt=1 ms", {"dt": 1e-3}, 8), ("rk4 dt=5 ms", {"dt": 5e-3}, 32),
+                   ("rk4 dt=10 ms", {"dt": 1e-2}, 64),
+                   ("dopri5 rtol 1e-6 (outputs every 10 ms)",
+                    {"method": "dopri5", "rtol": RTOL, "atol": ATOL, "save_every": 10}, 64))
+        for label, kw, per_job in configs:
             for jobs in (1, 2):
                 n = per_job * jobs
                 walls, cpus, loads = [], [], []
@@ -289,13 +293,13 @@ def batch_section(car, repeat: int) -> None:  # noqa: ANN001
                                                      "body.sprung_mass": (700.0, 900.0)},
                                              n=n, seed=seed)
                     df = batch.sweep(veh, man, g, metrics=["max_yaw_rate", "max_roll"],
-                                     n_jobs=jobs, dt=dt, progress=False)
+                                     n_jobs=jobs, progress=False, **kw)
                     walls.append(df.attrs["vehicle_seconds_per_second"])
                     cpus.append(df.attrs["vehicle_seconds_per_cpu_second"])
                     loads.append(os.getloadavg()[0])
                     if seed == 0 and jobs == 2:
                         last = df
-                print(f"batch local {tyre} tyre n_jobs={jobs} dt={dt * 1e3:g} ms sine 10 s, "
+                print(f"batch local {tyre} tyre n_jobs={jobs} {label} sine 10 s, "
                       f"{n} variants: vehicle-s/s: {statistics.median(walls):.0f}  (per CPU-s "
                       f"{statistics.median(cpus):.0f}, load average "
                       f"{statistics.median(loads):.1f})")
@@ -305,8 +309,8 @@ def batch_section(car, repeat: int) -> None:  # noqa: ANN001
                 k = min(len(ref), len(last))  # same seed: the first k variants are the same
                 rel = max(float(np.max(np.abs(last[m][:k] / ref[m][:k] - 1)))
                           for m in ("max_yaw_rate", "max_roll"))
-                print(f"  accuracy of dt {dt * 1e3:g} ms: metrics within {rel:.1e} (relative) "
-                      f"of dt 1 ms on the same {k} variants")
+                print(f"  accuracy of {label}: metrics within {rel:.1e} (relative) "
+                      f"of rk4 dt 1 ms on the same {k} variants")
 
 
 def cli_section(repeat: int) -> None:
