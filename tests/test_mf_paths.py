@@ -59,15 +59,17 @@ def test_kernel_axes_hand_worked():
 
 
 def test_kernel_load_derivative():
-    """∂Y'/∂F_z from the kernel (forward difference h = 1e-4 F_z0) matches a central difference
-    of Y' with h = 1 N to 1e-3 relative (the forward difference's O(h) error at h = 0.4 N)."""
+    """∂Y'/∂F_z from the kernel (analytic) matches a central difference of Y' with h = 1 N to
+    1e-7 relative: the difference's truncation error (h/d)² for load scales d of kN is ~1e-7 at
+    most, its rounding 1e-16 · 5e3 N / 1 N ≈ 5e-13 N/N (measured agreement: ~1e-9). The full
+    check over every file and mode is tests/test_mf_load_derivative.py."""
     t = TYRES["MagicFormula61_Paramerters"]
     p = t.pack()
     for a in (0.01, 0.08, 0.2):
         d = mf_kernel(p, a, 0.0, 0.0, 5000.0, 0.0, 20.0, True)[3]
         yp = mf_kernel(p, a, 0.0, 0.0, 5001.0, 0.0, 20.0, True)[1]
         ym = mf_kernel(p, a, 0.0, 0.0, 4999.0, 0.0, 20.0, True)[1]
-        assert d == pytest.approx((yp - ym) / 2.0, rel=1e-3)
+        assert d == pytest.approx((yp - ym) / 2.0, rel=1e-7)
 
 
 def test_zero_and_negative_load_give_zero():

@@ -18,7 +18,7 @@ from numba import njit
 
 from vdyn.tyres.magic_formula import layout as L
 from vdyn.tyres.magic_formula.paper_slip import paper_slip_many, solve_kappa
-from vdyn.tyres.magic_formula.steady_state import mf_fy, mf_iso
+from vdyn.tyres.magic_formula.steady_state import mf_iso
 
 
 @njit(cache=True)
@@ -26,17 +26,20 @@ def mf_kernel(p, alpha, kappa, gamma, fz, fx_cmd, vx, use_kappa):
     """Vehicle-axes kernel of :mod:`vdyn.tyres.base`: returns (X', Y', N, ∂Y'/∂F_z).
 
     α and γ come in vehicle axes (α > 0: patch slides right); converted to ISO-W here.
-    ∂Y'/∂F_z by a forward difference with h = 1e-4 F_z0 (the MF is smooth in F_z).
+    ∂Y'/∂F_z is analytic, from the same evaluation as the forces (``load_derivative`` of
+    :func:`mf_iso`): in paper mode through the pure-slip Fy0 (Pacejka 2012, 4.E19–4.E30), the
+    friction ellipse and the range limits; in wheel-spin mode also through G_yκ and S_Vyκ
+    (4.E58–4.E67) at the given κ. With ``PAPER_SLIP`` it is the wheel-spin derivative at the
+    solved κ held fixed: the κ that keeps F_x at the demand also moves with F_z, and that part
+    is not included (docs/tyres.md §2.5).
     """
     if fz <= 0.0:
         return 0.0, 0.0, 0.0, 0.0
     if not use_kappa and p[L.PAPER_SLIP] > 0.5:
         kappa = solve_kappa(p, -alpha, gamma, fz, fx_cmd)[0]
         use_kappa = True
-    r = mf_iso(p, kappa, -alpha, gamma, fz, vx, fx_cmd, use_kappa, False)
-    h = 1e-4 * p[L.FNOMIN]
-    fy2 = mf_fy(p, kappa, -alpha, gamma, fz + h, fx_cmd, use_kappa)
-    return r[0], -r[1], -r[4], -(fy2 - r[1]) / h
+    r = mf_iso(p, kappa, -alpha, gamma, fz, vx, fx_cmd, use_kappa, False, True)
+    return r[0], -r[1], -r[4], -r[8]
 
 
 @dataclass(frozen=True, kw_only=True)

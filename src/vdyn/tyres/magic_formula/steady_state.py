@@ -17,6 +17,13 @@ Paper mode (``use_kappa`` false): the longitudinal force is an input. It is clip
 friction limit |D_x| = |μ_x| F_z, and the lateral force and residual torque of pure side slip are
 reduced by the friction ellipse w = √(1 − (F_x/D_x)²); the moment arm s of F_x in Mz is kept.
 (:mod:`vdyn.tyres.magic_formula.paper_slip` offers the alternative of solving for κ.)
+
+Load derivative (``load_derivative``, scalar path only): :func:`mf_iso` then also returns
+∂Fy/∂F_z of the Fy it returns, computed analytically in the same pass (the ``*_dfz`` helpers of
+:mod:`vdyn.tyres.magic_formula.forces`) and chained through the range limits (F_z clipped to
+[FZMIN, FZMAX]: zero derivative of the clipped load outside; the fade factor F_z/FZMIN below
+FZMIN), the friction ellipse w (through D_x = μ_x F_z; dw = 0 where F_x is clipped to D_x and
+w = 0) and the mirror sign. At the kinks of these limits it is the right derivative.
 """
 
 from __future__ import annotations
@@ -26,7 +33,17 @@ from numba import njit
 from numba.extending import register_jitable
 
 from vdyn.tyres.magic_formula import layout as L
-from vdyn.tyres.magic_formula.forces import basics, fx_pure, fy_pure, gxa, gyk, mux_peak
+from vdyn.tyres.magic_formula.forces import (
+    basics,
+    fx_pure,
+    fy_pure,
+    fy_pure_dfz,
+    gxa,
+    gyk,
+    gyk_dfz,
+    mux_peak,
+    mux_peak_dfz,
+)
 from vdyn.tyres.magic_formula.moments import aligning, overturning, rolling
 
 FLAG_FZ_HIGH, FLAG_FZ_LOW, FLAG_KAPPA, FLAG_ALPHA, FLAG_GAMMA, FLAG_PRESSURE = 1, 2, 4, 8, 16, 32
@@ -70,6 +87,20 @@ def limited_inputs(p, kappa, alpha, gamma, fz, use_kappa):
 
 
 @register_jitable
+def load_chain(p, fz):
+    """Right derivatives with respect to F_z of the load the MF is evaluated at, F_z,e =
+    clip(max(F_z, 0), FZMIN, FZMAX), and of the load fade factor min(F_z/FZMIN, 1) of
+    :func:`limited_inputs` (scalar only). Returns (dF_z,e/dF_z, d scale/dF_z)."""
+    if fz < 0.0:
+        return 0.0, 0.0
+    if p[L.USE_LIMITS] <= 0.5:
+        return 1.0, 0.0
+    dfze = 1.0 if p[L.FZMIN] <= fz < p[L.FZMAX] else 0.0
+    dscale = 1.0 / p[L.FZMIN] if p[L.FZMIN] > 0.0 and fz < p[L.FZMIN] else 0.0
+    return dfze, dscale
+
+
+@register_jitable
 def star_inputs(p, alpha, gamma):
     """(α*, γ*): α and γ as TNO MF-Tyre uses them (default), or Pacejka's (4.E3, 4.E4)
     α* = tan α, γ* = sin γ when ALPHA_STAR is set."""
@@ -88,12 +119,26 @@ def _ellipse(fx_cmd, dx, scale):
 
 
 @register_jitable
-def mf_iso(p, kappa, alpha, gamma, fz, vx, fx_cmd, use_kappa, moments=True):
-    """Steady-state MF in ISO-W. Returns (Fx, Fy, Mx, My, Mz, mux, muy, flags).
+def _ellipse_dw(fx_cmd, dx, scale, w, ddmax):
+    """Load derivative of :func:`_ellipse`'s w (scalar only), given w and d|D_x scale|/dF_z:
+    with r = F_x/D_max, dw = r² dD_max/(D_max w). Zero where F_x is clipped (w = 0)."""
+    dmax = np.abs(dx) * scale
+    if w > 0.0 and np.abs(fx_cmd) < dmax and dmax > 1e-12:
+        r = fx_cmd / dmax
+        return r * r * ddmax / (dmax * w)
+    return 0.0
+
+
+@register_jitable
+def mf_iso(p, kappa, alpha, gamma, fz, vx, fx_cmd, use_kappa, moments=True,
+           load_derivative=False):
+    """Steady-state MF in ISO-W. Returns (Fx, Fy, Mx, My, Mz, mux, muy, flags, ∂Fy/∂F_z).
 
     Works on scalars (compiled) and on numpy arrays of one common shape (vectorised).
     ``use_kappa`` false: paper mode, κ ignored and F_x = clip(fx_cmd). ``moments`` false skips
-    Mx and My (returned as 0) — the vehicle kernel needs only Fx, Fy, Mz.
+    Mx and My (returned as 0) — the vehicle kernel needs only Fx, Fy, Mz. ``load_derivative``
+    true (scalar inputs only) computes ∂Fy/∂F_z analytically (module docstring); false returns
+    0 for it. The other outputs do not depend on ``load_derivative`` (bit-identical).
     """
     sm = 1.0 - 2.0 * (p[L.MIRROR] > 0.5)
     alpha = sm * alpha
@@ -102,10 +147,17 @@ def mf_iso(p, kappa, alpha, gamma, fz, vx, fx_cmd, use_kappa, moments=True):
                                                                  use_kappa)
     fz0p, dfz, _ = basics(p, fze)
     alpha_s, gs = star_inputs(p, alpha, gamma)
-    fy0, muy, kya, shy, svy, by, cy = fy_pure(p, alpha_s, gs, fze, dfz, dpi)
+    dfy0 = dmuy = dg_yk = dsvyk = 0.0  # load derivatives (d/dF_z,e), load_derivative only
+    if load_derivative:
+        fy0, muy, kya, shy, svy, by, cy, dfy0, dmuy = fy_pure_dfz(p, alpha_s, gs, fze, dfz, dpi)
+    else:
+        fy0, muy, kya, shy, svy, by, cy = fy_pure(p, alpha_s, gs, fze, dfz, dpi)
     if use_kappa:
         fx0, mux, dx, kxk = fx_pure(p, kappa, gs, fze, dfz, dpi)
-        g_yk, svyk = gyk(p, kappa, alpha_s, gs, fze, dfz, muy)
+        if load_derivative:
+            g_yk, svyk, dg_yk, dsvyk = gyk_dfz(p, kappa, alpha_s, gs, fze, dfz, muy, dmuy)
+        else:
+            g_yk, svyk = gyk(p, kappa, alpha_s, gs, fze, dfz, muy)
     else:  # paper mode: κ = 0, so G_yκ = 1, S_Vyκ = 0, and of Fx only the peak D_x is used
         mux = mux_peak(p, gs, dfz, dpi)
         dx = mux * fze
@@ -138,25 +190,18 @@ def mf_iso(p, kappa, alpha, gamma, fz, vx, fx_cmd, use_kappa, moments=True):
     else:
         mx = 0.0 * fy
         my = 0.0 * fy
+    dfy = 0.0 * fy
+    if load_derivative:
+        dfze, dscale = load_chain(p, fz)
+        if use_kappa:  # Fy = G_yκ Fy0 + S_Vyκ (4.E58)
+            dfy_e = (dg_yk * fy0 + g_yk * dfy0 + dsvyk) * dfze
+        else:  # Fy = w Fy0, w = √(1 − (F_x/D_max)²), D_max = |μ_x F_z,e| scale
+            dmux = mux_peak_dfz(p, gs, dfz, dpi)[1]
+            ddmax = np.sign(dx) * (dmux * fze + mux) * dfze * scale + np.abs(dx) * dscale
+            dfy_e = _ellipse_dw(fx_cmd, dx, scale, w, ddmax) * fy0 + w * dfy0 * dfze
+        dfy = sm * (dfy_e * scale + fy * dscale)
     return (fx * scale, sm * fy * scale, sm * mx * scale, my * scale, sm * mz * scale, mux, muy,
-            flags)
-
-
-@register_jitable
-def mf_fy(p, kappa, alpha, gamma, fz, fx_cmd, use_kappa):
-    """Only the lateral force Fy (ISO-W) of :func:`mf_iso` — the cheap second evaluation of
-    the kernel's ∂Fy/∂F_z."""
-    sm = 1.0 - 2.0 * (p[L.MIRROR] > 0.5)
-    kappa, alpha, gamma, fze, scale, flags, dpi = limited_inputs(p, kappa, sm * alpha,
-                                                                 sm * gamma, fz, use_kappa)
-    _, dfz, _ = basics(p, fze)
-    alpha_s, gs = star_inputs(p, alpha, gamma)
-    fy0, muy = fy_pure(p, alpha_s, gs, fze, dfz, dpi)[:2]
-    if use_kappa:
-        g_yk, svyk = gyk(p, kappa, alpha_s, gs, fze, dfz, muy)
-        return sm * (g_yk * fy0 + svyk) * scale
-    dx = mux_peak(p, gs, dfz, dpi) * fze
-    return sm * _ellipse(fx_cmd, dx, scale)[1] * fy0 * scale
+            flags, dfy)
 
 
 @njit(cache=True)
