@@ -202,8 +202,7 @@ def test_forces_bit_identical_to_the_plain_evaluation(name):
     """The kernel computes the derivative with the ``*_dfz`` twins of the force routines; its
     X', Y', N must still equal the plain evaluation (mf_iso_scalar, no derivative) exactly,
     on random inputs in both modes and both mounting sides (and, for ``paper_mode="slip"``,
-    equal the wheel-spin evaluation at the solved κ). NaN equals NaN here: ``paper_mode="slip"``
-    returns NaN for some MF 5.2 inputs at high load, before and after this change."""
+    equal the wheel-spin evaluation at the solved κ)."""
     rng = np.random.default_rng(42)
     n = 300
     for side in ("left", "right"):

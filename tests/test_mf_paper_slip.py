@@ -72,3 +72,20 @@ def test_slip_mode_reduces_side_force_like_the_mf():
     assert s < pure and el < pure
     with pytest.raises(ValueError, match="paper_mode"):
         MagicFormulaTyre(tir=t.tir, paper_mode="magic")
+
+
+@pytest.mark.parametrize("name", IDS)
+@pytest.mark.parametrize("limits", [True, False])
+def test_slip_mode_is_finite_everywhere(name, limits):
+    """Regression: where E_x reaches its clip at 1 (MF 5.2 file above ~1.8 F_z0) the peak
+    search divided by zero; with E = 1 the curve has a peak only if tan(π/2C) < π/2, otherwise
+    the branch ends at the limits. Every output must be finite over loads 0.001…3 F_z0, slip
+    angles ±0.6 rad, cambers ±0.05 rad and demands ±1.2 F_z, with and without range limits."""
+    t = MagicFormulaTyre.from_tir(FILES[IDS.index(name)], paper_mode="slip", use_limits=limits)
+    fz0 = t.nominal_load
+    for fzr in (0.001, 0.05, 0.5, 1.0, 1.9, 2.5, 3.0):
+        for a in (-0.6, -0.02, 0.0, 0.2):
+            for g in (-0.05, 0.05):
+                for fxr in (-1.2, -0.5, 0.0, 0.3, 1.2):
+                    r = mf_kernel(t.pack(), a, 0.0, g, fzr * fz0, fxr * fzr * fz0, 20.0, False)
+                    assert np.all(np.isfinite(r)), (fzr, a, g, fxr, r)

@@ -10,8 +10,9 @@ friction limit at this α). Then every output is the MF's own combined-slip valu
 paper mode and wheel-spin mode agree in steady state.
 
 Peaks: F_x0 = D sin(C atan φ), φ = Bκ_x − E(Bκ_x − atan Bκ_x), peaks where C atan φ = π/2, i.e.
-φ = tan(π/2C) (C > 1); φ is monotonic in κ_x for E ≤ 1, so Newton on u = Bκ_x converges. For
-C ≤ 1 (no peak) the branch ends at the file's KPU limits or κ = ±1. The root is found by the
+φ = tan(π/2C) (C > 1); φ is monotonic in κ_x for E ≤ 1, so Newton on u = Bκ_x converges (E < 1;
+for E = 1, φ = atan u and the peak exists only if tan(π/2C) < π/2). Without a peak (C ≤ 1, or
+E = 1 beyond that bound) the branch ends at the file's KPU limits or κ = ±1. The root is found by the
 Illinois variant of regula falsi (bracketing, superlinear). Scalar code only (compiled).
 """
 
@@ -39,6 +40,11 @@ def _peak(p, side, gs, fz, dfz, dpi):
     ex = min((p[L.PEX1] + p[L.PEX2] * dfz + p[L.PEX3] * dfz * dfz)
              * (1.0 - p[L.PEX4] * side) * p[L.LEX], 1.0)
     target = math.tan(0.5 * math.pi / cx)
+    if ex >= 1.0:
+        # E = 1 (clipped): φ = atan(u) < π/2, a peak only if target < π/2, then u = tan(target)
+        if target >= 0.5 * math.pi:
+            return side * KAPPA_SPAN
+        return side * math.tan(target) / bx - shx
     u = target
     for _ in range(40):
         f = u - ex * (u - math.atan(u)) - target
