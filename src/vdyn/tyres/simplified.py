@@ -96,16 +96,21 @@ class SimplifiedMFTyre(KernelTyre):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def _lateral(p, alpha, gamma, fz, fx_cmd):
-    """(Y', N, ∂Y'/∂F_z) with the load derivative by the chain rule (X' held fixed)."""
+def _lateral(p, alpha, gamma, fz, fx_cmd, dfx=0.0):
+    """(Y', N, ∂Y'/∂F_z) with the load derivative by the chain rule; ``dfx`` = ∂X'/∂F_z (0 in
+    the paper's mode, where X' is the input; the slip-ratio X'(κ, F_z) in wheel-spin mode).
+
+    Written with one reciprocal per divisor (5 divisions instead of 14: a division costs
+    several multiplications on this hardware and most of them sit on the dependency chain)."""
     fz0 = p[_FZ0]
-    dfz = (fz - fz0) / fz0
     ddfz = 1.0 / fz0
+    dfz = (fz - fz0) * ddfz
     # C_α = PKY1 F_z0 sin(2 atan x) = PKY1 F_z0 2x/(1 + x²), x = F_z/(PKY2 F_z0)
-    x = fz / (p[_PKY2] * fz0)
-    den = 1.0 + x * x
-    c_alpha = p[_PKY1] * fz0 * 2.0 * x / den
-    dc_alpha = p[_PKY1] * fz0 * 2.0 * (1.0 - x * x) / (den * den) / (p[_PKY2] * fz0)
+    dx_dfz = ddfz / p[_PKY2]
+    x = fz * dx_dfz
+    inv_den = 1.0 / (1.0 + x * x)
+    c_alpha = p[_PKY1] * fz0 * 2.0 * x * inv_den
+    dc_alpha = p[_PKY1] * fz0 * 2.0 * (1.0 - x * x) * inv_den * inv_den * dx_dfz
     mu = p[_LMU] * (p[_PDY1] + p[_PDY2] * dfz)
     dmu = p[_LMU] * p[_PDY2] * ddfz
     c = p[_PCY1]
@@ -121,15 +126,17 @@ def _lateral(p, alpha, gamma, fz, fx_cmd):
     dmax = mu * fz
     ddmax = dmu * fz + mu
     d2 = dmax * dmax - fx_cmd * fx_cmd
-    shift = c_gamma / c_alpha
-    dshift = (dc_gamma * c_alpha - c_gamma * dc_alpha) / (c_alpha * c_alpha)
+    inv_ca = 1.0 / c_alpha
+    shift = c_gamma * inv_ca
+    dshift = (dc_gamma - shift * dc_alpha) * inv_ca
     alpha_e = alpha - shift * gamma
     dalpha_e = -dshift * gamma
     if d2 > (1e-9 * fz) ** 2:
         d = math.sqrt(d2)
-        dd = dmax * ddmax / d
-        b = c_alpha / (c * d)
-        db = (dc_alpha * d - c_alpha * dd) / (c * d * d)
+        inv_d = 1.0 / d
+        dd = (dmax * ddmax - fx_cmd * dfx) * inv_d
+        b = c_alpha * inv_d / c
+        db = (dc_alpha - b * c * dd) * inv_d / c
         ba = b * alpha_e
         dba = db * alpha_e + b * dalpha_e
         at = math.atan(ba)
@@ -144,7 +151,7 @@ def _lateral(p, alpha, gamma, fz, fx_cmd):
         fy = 0.0
         dfy = 0.0
     fade = max(0.0, 1.0 - abs(alpha) / p[_AFADE])
-    tp = p[_R0] * (fz / fz0) * (p[_QDZ1] + p[_QDZ2] * dfz) * fade
+    tp = p[_R0] * (fz * ddfz) * (p[_QDZ1] + p[_QDZ2] * dfz) * fade
     return fy, -tp * fy, dfy
 
 
@@ -155,15 +162,28 @@ def simplified_kernel(p, alpha, kappa, gamma, fz, fx_cmd, vx, use_kappa):
         return 0.0, 0.0, 0.0, 0.0
     dfz = (fz - p[_FZ0]) / p[_FZ0]
     if use_kappa:
-        kx = p[_PKX1] * fz * math.exp(p[_PKX3] * dfz)
+        ddfz = 1.0 / p[_FZ0]
+        ekx = math.exp(p[_PKX3] * dfz)
+        kx = p[_PKX1] * fz * ekx
+        dkx = p[_PKX1] * ekx * (1.0 + fz * p[_PKX3] * ddfz)
         dx = p[_LMU] * (p[_PDX1] + p[_PDX2] * dfz) * fz
+        ddx = p[_LMU] * (p[_PDX1] + p[_PDX2] * dfz + p[_PDX2] * fz * ddfz)
         cx = p[_PCX1]
         ex = min(1.0, p[_PEX1])
-        bk = kx / (cx * dx) * kappa
-        fx = dx * math.sin(cx * math.atan(bk - ex * (bk - math.atan(bk))))
+        bx = kx / (cx * dx)
+        dbx = (dkx - bx * cx * ddx) / (cx * dx)
+        bk = bx * kappa
+        dbk = dbx * kappa
+        at = math.atan(bk)
+        phi = bk - ex * (bk - at)
+        dphi = dbk - ex * (dbk - dbk / (1.0 + bk * bk))
+        theta = cx * math.atan(phi)
+        fx = dx * math.sin(theta)
+        dfx = ddx * math.sin(theta) + dx * math.cos(theta) * cx * dphi / (1.0 + phi * phi)
     else:
         # X' cannot exceed the friction limit: clip the demanded force (spec §1, inputs).
         fmax = p[_LMU] * (p[_PDY1] + p[_PDY2] * dfz) * fz
         fx = min(max(fx_cmd, -fmax), fmax)
-    fy, mz, dfy = _lateral(p, alpha, gamma, fz, fx)
+        dfx = 0.0  # the input; once clipped to the limit the ellipse leaves no side force
+    fy, mz, dfy = _lateral(p, alpha, gamma, fz, fx, dfx)
     return fx, fy, mz, dfy
