@@ -41,8 +41,9 @@ def _spec7(car):
     return _with_tyre(car, "simplified_mf", nominal_load=4000.0, unloaded_radius=0.313)
 
 
-def bench(car, fidelity: str, relaxation: bool = False, runs: int = 5) -> tuple[float, float]:
-    opts = vdyn.ModelOptions(fidelity=fidelity, relaxation=relaxation)
+def bench(car, fidelity: str, relaxation: bool = False, runs: int = 5,
+          accept: float = 0.5) -> tuple[float, float]:
+    opts = vdyn.ModelOptions(fidelity=fidelity, relaxation=relaxation, load_accept_step=accept)
     pm = model_for(car, options=opts)
     n = int(round(T_END / DT))
     utab = _inputs().sample(np.arange(2 * n + 1) * DT / 2, car.steering.ratio)
@@ -55,6 +56,19 @@ def bench(car, fidelity: str, relaxation: bool = False, runs: int = 5) -> tuple[
         times.append(time.perf_counter() - t0)
     wall = statistics.median(times)
     return T_END / wall, wall / (4 * n) * 1e9
+
+
+def bench_adaptive(car, fidelity: str, runs: int = 5) -> tuple[float, int]:
+    """Whole ``vdyn.simulate`` call (input sampling and equilibrium included), dopri5."""
+    kw = {"speed": 80 / 3.6, "fidelity": fidelity, "method": "dopri5", "rtol": 1e-6,
+          "atol": 1e-8, "save_every": 10}
+    res = vdyn.simulate(car, _inputs(), T_END, **kw)  # compile / load cache
+    times = []
+    for _ in range(runs):
+        t0 = time.perf_counter()
+        res = vdyn.simulate(car, _inputs(), T_END, **kw)
+        times.append(time.perf_counter() - t0)
+    return T_END / statistics.median(times), res.rhs_evaluations
 
 
 def main() -> None:
@@ -71,6 +85,18 @@ def main() -> None:
         rtf, ns = bench(v, fidelity, relax)
         print(f"fidelity {fidelity:10s} tyre {tyre:30s} real-time factor: {rtf:8.1f}   "
               f"({ns:6.0f} ns per right-hand side)")
+    # a coarser first-order acceptance in the load loop: fewer tyre evaluations, results
+    # within ~1.5e-6 (relative) of the default's (docs/performance.md)
+    for tyre, v in (("spec §7 simplified_mf", spec), ("MF 6.1 file (default car)", car)):
+        rtf, ns = bench(v, "corrected", accept=2.0)
+        print(f"fidelity corrected  tyre {tyre:30s} real-time factor: {rtf:8.1f}   "
+              f"({ns:6.0f} ns per right-hand side, load_accept_step 2 N)")
+    print("compiled adaptive Dormand-Prince 5(4), rtol 1e-6, atol 1e-8, outputs every 10 ms:")
+    for tyre, v in (("spec §7 simplified_mf", spec), ("MF 6.1 file (default car)", car)):
+        for fidelity in ("corrected", "paper"):
+            rtf, nrhs = bench_adaptive(v, fidelity)
+            print(f"fidelity {fidelity:10s} tyre {tyre:30s} real-time factor: {rtf:8.1f}   "
+                  f"({nrhs} right-hand sides, method dopri5)")
 
 
 if __name__ == "__main__":
