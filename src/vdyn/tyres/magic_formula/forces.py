@@ -156,15 +156,25 @@ def fx_pure(p, kappa, gs, fz, dfz, dpi):
 
 
 @register_jitable
+def sin_cos_n_atan(n, q):
+    """(sin(n atan q), cos(n atan q)); for n = 2 (MF 5.x, and most 6.x files' PKY4) the exact
+    rational forms 2q/(1+q²), (1−q²)/(1+q²) replace two transcendental calls."""
+    if n == 2.0:
+        inv = 1.0 / (1.0 + q * q)
+        return 2.0 * q * inv, (1.0 - q * q) * inv
+    ang = n * np.arctan(q)
+    return np.sin(ang), np.cos(ang)
+
+
+@register_jitable
 def cornering_stiffness(p, gs, fz, dpi):
     """K_yα (4.E25): PKY1 F_z0' (1+PPY1 dpi)(1−PKY3|γ*|) sin(PKY4 atan((F_z/F_z0')/
     ((PKY2+PKY5 γ*²)(1+PPY2 dpi)))) λ_Ky. MF 5.x files have PKY4 = 2, PKY5 = PPY* = 0."""
     fz0p = p[L.FNOMIN] * p[L.LFZO]
     gy = gs * p[L.LGAY]
-    return (p[L.PKY1] * fz0p * (1.0 + p[L.PPY1] * dpi) * (1.0 - p[L.PKY3] * np.abs(gy))
-            * np.sin(p[L.PKY4] * np.arctan((fz / fz0p) / ((p[L.PKY2] + p[L.PKY5] * gy * gy)
-                                                       * (1.0 + p[L.PPY2] * dpi))))
-            * p[L.LKY])
+    k = p[L.PKY1] * fz0p * (1.0 + p[L.PPY1] * dpi) * (1.0 - p[L.PKY3] * np.abs(gy))
+    den = (p[L.PKY2] + p[L.PKY5] * gy * gy) * (1.0 + p[L.PPY2] * dpi)
+    return k * sin_cos_n_atan(p[L.PKY4], (fz / fz0p) / den)[0] * p[L.LKY]
 
 
 @register_jitable
@@ -177,9 +187,9 @@ def cornering_stiffness_dfz(p, gs, fz, dpi):
     k = p[L.PKY1] * fz0p * (1.0 + p[L.PPY1] * dpi) * (1.0 - p[L.PKY3] * np.abs(gy))
     den = (p[L.PKY2] + p[L.PKY5] * gy * gy) * (1.0 + p[L.PPY2] * dpi)
     q = (fz / fz0p) / den
-    ang = p[L.PKY4] * np.arctan(q)
-    return (k * np.sin(ang) * p[L.LKY],
-            k * np.cos(ang) * p[L.LKY] * p[L.PKY4] / (1.0 + q * q) / (fz0p * den))
+    s, c = sin_cos_n_atan(p[L.PKY4], q)
+    return (k * s * p[L.LKY],
+            k * c * p[L.LKY] * p[L.PKY4] / (1.0 + q * q) / (fz0p * den))
 
 
 @register_jitable
