@@ -10,7 +10,10 @@ a virtual bump (paper, "wheel loads" section; errata E20, R5)::
 F_y,i = X'_i sin δ_i + Y'_i cos δ_i (R5; the paper uses Y'_i). Z' and Y' depend on each other
 (the paper iterates from the static loads); here each wheel's scalar equation
 F = softplus(F0 + I − s Yz F_y(F)) is solved by Newton's method with ∂F_y/∂F_z from the tyre model,
-warm-started from the previous evaluation; a Newton step of at most ``load_accept_step`` is
+warm-started from the previous evaluation's load advanced by its sensitivity ∂F_z/∂f0 to the
+change of the quasi-static + inertia part f0 since then (so the first Newton step is of second
+order and is usually accepted: 1.0006 instead of 1.38 tyre evaluations per wheel and
+right-hand side in a sine steer); a Newton step of at most ``load_accept_step`` is
 applied to first order without another tyre evaluation (residual ≈ 1e-5 N), so the result does
 not depend on the start to any physical precision. The smooth floor (softplus, width w ≈ 1 N) keeps the right-hand
 side smooth through wheel lift; a wheel whose unsmoothed load is ≤ 0 has lifted.

@@ -121,6 +121,7 @@ from vdyn.vehicle.work import (
     W_F0,
     W_FX,
     W_FY,
+    W_F0PREV,
     W_FZ,
     W_HOP,
     W_HOPD,
@@ -164,10 +165,16 @@ def _tyres(pv, tp0, tp1, uin, wk, fzw):
                                           uin[IN_FX + i], vxw, spin)
             kf = 0.0
         else:
+            # warm start: the previous load moved by its sensitivity k = ∂F_z/∂f0 to the change
+            # of the quasi-static + inertia part since then (first order; the Newton loop then
+            # usually accepts its first step without a second tyre evaluation)
+            f0 = wk[W_F0 + i] + wk[W_IUSED + i]
+            start = fzw[i] + wk[W_KF + i] * (f0 - wk[W_F0PREV + i])
             fz, fx, fy, mz, xload, dfy, kf = solve_wheel_load(
-                int(pv[P_TYRE_CODE + j]), tp0 if j == 0 else tp1, wk[W_F0 + i] + wk[W_IUSED + i],
-                jack, wk[W_CD + i], wk[W_SD + i], uin[IN_FX + i], wk[W_ALPHA + i],
-                wk[W_KAPPA + i], gamma, vxw, fzw[i], width, accept, r5, spin)
+                int(pv[P_TYRE_CODE + j]), tp0 if j == 0 else tp1, f0, jack, wk[W_CD + i],
+                wk[W_SD + i], uin[IN_FX + i], wk[W_ALPHA + i], wk[W_KAPPA + i], gamma, vxw,
+                start, width, accept, r5, spin)
+            wk[W_F0PREV + i] = f0
         if relax:
             vlow = pv[P_OPT_VLOW]
             fade = max(0.0, 1.0 - abs(vxw) / vlow) if vlow > 0.0 else 0.0
@@ -308,8 +315,9 @@ def evaluate(s, uin, pv, tp, tab, fzw, wk, M, ds, out, fill_out):
             assemble(s, wk, pv, M)
             road_inertia(pv, uin, wk)
             solve_block(M, wk)
-        for i in range(4):
+        for i in range(4):  # the loads after the coupling, and the f0 they belong to
             fzw[i] = wk[W_FZ + i]
+            wk[W_F0PREV + i] = wk[W_F0 + i] + wk[W_IUSED + i]
     cp = math.cos(psi)
     sp = math.sin(psi)
     ds[S_X] = u * cp - v * sp

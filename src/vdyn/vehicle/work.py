@@ -10,8 +10,8 @@ from __future__ import annotations
 import numpy as np
 
 (W_DELTA, W_CD, W_SD, W_CAMB, W_VXW, W_VYW, W_ALPHA, W_C, W_F0, W_FZ, W_FX, W_FY, W_MZ, W_STRUT,
- W_XLOAD, W_DFY, W_KF, W_IUSED, W_KAPPA, W_HOP, W_HOPD) = (4 * k for k in range(21))
-_END_WHEELS = 4 * 21
+ W_XLOAD, W_DFY, W_KF, W_IUSED, W_KAPPA, W_HOP, W_HOPD, W_F0PREV) = (4 * k for k in range(22))
+_END_WHEELS = 4 * 22
 W_F = _END_WHEELS  # right-hand side of M w = f (6)
 W_GEN = W_F + 6  # generalised forces (6)
 W_W = W_GEN + 6  # accelerations w (6), kept as the next evaluation's warm start
