@@ -41,9 +41,8 @@ def _spec7(car):
     return _with_tyre(car, "simplified_mf", nominal_load=4000.0, unloaded_radius=0.313)
 
 
-def bench(car, fidelity: str, relaxation: bool = False, runs: int = 5,
-          accept: float = 0.5) -> tuple[float, float]:
-    opts = vdyn.ModelOptions(fidelity=fidelity, relaxation=relaxation, load_accept_step=accept)
+def bench(car, fidelity: str, relaxation: bool = False, runs: int = 5) -> tuple[float, float]:
+    opts = vdyn.ModelOptions(fidelity=fidelity, relaxation=relaxation)
     pm = model_for(car, options=opts)
     n = int(round(T_END / DT))
     utab = _inputs().sample(np.arange(2 * n + 1) * DT / 2, car.steering.ratio)
@@ -85,12 +84,6 @@ def main() -> None:
         rtf, ns = bench(v, fidelity, relax)
         print(f"fidelity {fidelity:10s} tyre {tyre:30s} real-time factor: {rtf:8.1f}   "
               f"({ns:6.0f} ns per right-hand side)")
-    # a coarser first-order acceptance in the load loop: fewer tyre evaluations, results
-    # within ~1.5e-6 (relative) of the default's (docs/performance.md)
-    for tyre, v in (("spec §7 simplified_mf", spec), ("MF 6.1 file (default car)", car)):
-        rtf, ns = bench(v, "corrected", accept=2.0)
-        print(f"fidelity corrected  tyre {tyre:30s} real-time factor: {rtf:8.1f}   "
-              f"({ns:6.0f} ns per right-hand side, load_accept_step 2 N)")
     print("compiled adaptive Dormand-Prince 5(4), rtol 1e-6, atol 1e-8, outputs every 10 ms:")
     for tyre, v in (("spec §7 simplified_mf", spec), ("MF 6.1 file (default car)", car)):
         for fidelity in ("corrected", "paper"):
