@@ -39,11 +39,10 @@ from vdyn.sim.layout import (
     S_Y,
     StateLayout,
 )
-from vdyn.sim.integrate import rk4_advance
+from vdyn.sim.integrate import rk4_advance, rk4_scratch
 from vdyn.sim.result import SimulationResult
 from vdyn.vehicle.model import evaluate
 from vdyn.vehicle.packed import ModelOptions, pack
-from vdyn.vehicle.work import WORK_SIZE
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -97,16 +96,7 @@ def closed_loop_rk4(s0, utab, vref, dt, nsteps, save_every, pv, tp, tab, fz0, px
     states = np.empty((nsave, ns))
     outputs = np.empty((nsave, N_OUTPUTS))
     applied = np.empty((nsave, N_INPUTS))
-    s = s0.copy()
-    k1 = np.empty(ns)
-    k2 = np.empty(ns)
-    k3 = np.empty(ns)
-    k4 = np.empty(ns)
-    tmp = np.empty(ns)
-    wk = np.zeros(WORK_SIZE)
-    M = np.zeros((6, 6))
-    fzw = fz0.copy()
-    dummy = np.empty(N_OUTPUTS)
+    s, k1, k2, k3, k4, tmp, wk, M, fzw, dummy = rk4_scratch(s0, fz0)
     ua = np.empty(N_INPUTS)
     ub = np.empty(N_INPUTS)
     uc = np.empty(N_INPUTS)

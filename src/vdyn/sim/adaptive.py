@@ -136,11 +136,9 @@ def dopri5_loop(s0, utab, du, t_save, rtol, atol, max_step, max_rhs, pv, tp, tab
     inputs_at(utab, du, h0, u_)
     evaluate(ytmp_, u_, pv_, tp_, tab_, fzw_, wk_, M_, k6, out_, False)
     nfev += 1
-    acc = 0.0
     for c in range(ns):
-        q = (k6[c] - k0[c]) / scale[c]
-        acc += q * q
-    d2 = math.sqrt(acc / ns) / h0
+        ytmp_[c] = k6[c] - k0[c]
+    d2 = _rms(ytmp_, scale) / h0
     if d1 <= 1e-15 and d2 <= 1e-15:
         h1 = max(1e-6, h0 * 1e-3)
     else:

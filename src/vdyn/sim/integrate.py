@@ -47,6 +47,15 @@ def rk4_advance(s, k1, uh, u1, dt, pv, tp, tab, fzw, wk, M, k2, k3, k4, tmp, out
     return ok
 
 
+@njit(cache=True, error_model="numpy", inline="always")
+def rk4_scratch(s0, fz0):
+    """Fresh working arrays of one compiled RK4 run: (state, k1, k2, k3, k4, stage state, work
+    buffer, 6×6 matrix, warm-start loads, outputs), shared by every fixed-step loop."""
+    ns = s0.shape[0]
+    return (s0.copy(), np.empty(ns), np.empty(ns), np.empty(ns), np.empty(ns), np.empty(ns),
+            np.zeros(WORK_SIZE), np.zeros((6, 6)), fz0.copy(), np.empty(N_OUTPUTS))
+
+
 @njit(cache=True, error_model="numpy")
 def rk4_loop(s0, utab, dt, nsteps, save_every, pv, tp, tab, fz0):
     """Integrate ``nsteps`` RK4 steps; returns (states, outputs, n_saved, status, n_done)."""
@@ -55,19 +64,10 @@ def rk4_loop(s0, utab, dt, nsteps, save_every, pv, tp, tab, fz0):
     nin = utab.shape[1]
     states = np.empty((nsave, ns))
     outputs = np.empty((nsave, N_OUTPUTS))
-    s = s0.copy()
-    k1 = np.empty(ns)
-    k2 = np.empty(ns)
-    k3 = np.empty(ns)
-    k4 = np.empty(ns)
-    tmp = np.empty(ns)
+    s, k1, k2, k3, k4, tmp, wk, M, fzw, out = rk4_scratch(s0, fz0)
     u0 = np.empty(nin)  # stage inputs, copied (no array views in the loop)
     uh = np.empty(nin)
     u1 = np.empty(nin)
-    wk = np.zeros(WORK_SIZE)
-    M = np.zeros((6, 6))
-    fzw = fz0.copy()
-    out = np.empty(N_OUTPUTS)
     # non-owning views: no atomic reference counting in the loop (see vdyn.sim.borrow)
     s_, k1_, k2_, k3_, k4_, tmp_ = borrow(s), borrow(k1), borrow(k2), borrow(k3), borrow(k4), \
         borrow(tmp)

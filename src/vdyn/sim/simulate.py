@@ -108,22 +108,32 @@ def equilibrium_state(vehicle: Vehicle, pm: PackedModel, speed: float,
     return s, out[O_LOAD:O_LOAD + 4].copy()
 
 
-def finish_rk4(raw: tuple, utab: np.ndarray, dt: float, save_every: int) -> tuple:
-    """Trim the compiled RK4 loop's output to what it computed and name its status.
+STATUS_MESSAGES = {
+    STATUS_DIVERGED: "state became non-finite",
+    STATUS_OUT_OF_RANGE: "roll or pitch beyond 1 rad",
+    STATUS_STEP_TOO_SMALL: "step size below 10 ulp of t (stiff or diverging)",
+    STATUS_TOO_MANY_EVALUATIONS: f"more than {MAX_RHS} right-hand sides",
+}
+"""Why a compiled loop stopped early, by its status code."""
 
-    ``raw`` is :func:`~vdyn.sim.integrate.rk4_loop`'s return value. Returns (time, states,
-    outputs, inputs at the saved times, status code, message, right-hand-side evaluations).
-    """
-    states, outputs, nsave, status, done = raw
-    states, outputs = states[:nsave], outputs[:nsave]
+
+def _finish(states: np.ndarray, outputs: np.ndarray, nsave: int, status: int, t_stop: float,
+            utab: np.ndarray, dt: float, save_every: int, nrhs: int) -> tuple:
+    """Trim a compiled loop's output to what it computed and name its status. Returns (time,
+    states, outputs, inputs at the saved times, status code, message, right-hand sides)."""
     time = np.arange(nsave) * dt * save_every
     uin = utab[0:utab.shape[0]:2 * save_every][:nsave]
-    code = {0: "ok", STATUS_DIVERGED: "diverged", STATUS_OUT_OF_RANGE: "out_of_range"}[status]
+    code = "ok" if status == 0 else ("out_of_range" if status == STATUS_OUT_OF_RANGE
+                                     else "diverged")
     msg = ("reached t_end" if status == 0 else
-           f"stopped at t = {done * dt:.4f} s: "
-           + ("state became non-finite" if status == STATUS_DIVERGED else
-              "roll or pitch beyond 1 rad"))
-    return time, states, outputs, uin, code, msg, 4 * done + 1
+           f"stopped at t = {t_stop:.4f} s: {STATUS_MESSAGES[status]}")
+    return time, states[:nsave], outputs[:nsave], uin, code, msg, int(nrhs)
+
+
+def finish_rk4(raw: tuple, utab: np.ndarray, dt: float, save_every: int) -> tuple:
+    """:func:`_finish` for :func:`~vdyn.sim.integrate.rk4_loop`'s return value."""
+    states, outputs, nsave, status, done = raw
+    return _finish(states, outputs, nsave, status, done * dt, utab, dt, save_every, 4 * done + 1)
 
 
 def save_times(nsteps: int, dt: float, save_every: int) -> np.ndarray:
@@ -132,18 +142,9 @@ def save_times(nsteps: int, dt: float, save_every: int) -> np.ndarray:
 
 
 def finish_dopri5(raw: tuple, utab: np.ndarray, dt: float, save_every: int) -> tuple:
-    """As :func:`finish_rk4` for :func:`~vdyn.sim.adaptive.dopri5_loop`'s return value."""
+    """:func:`_finish` for :func:`~vdyn.sim.adaptive.dopri5_loop`'s return value."""
     states, outputs, nsave, status, nrhs, _, _, t_reached = raw
-    time = np.arange(nsave) * dt * save_every
-    uin = utab[0:utab.shape[0]:2 * save_every][:nsave]
-    code = "ok" if status == 0 else ("out_of_range" if status == STATUS_OUT_OF_RANGE
-                                     else "diverged")
-    msg = "reached t_end" if status == 0 else f"stopped at t = {t_reached:.4f} s: " + {
-        STATUS_OUT_OF_RANGE: "roll or pitch beyond 1 rad",
-        STATUS_STEP_TOO_SMALL: "step size below 10 ulp of t (stiff or diverging)",
-        STATUS_TOO_MANY_EVALUATIONS: f"more than {MAX_RHS} right-hand sides",
-    }.get(status, "state became non-finite")
-    return time, states[:nsave], outputs[:nsave], uin, code, msg, int(nrhs)
+    return _finish(states, outputs, nsave, status, t_reached, utab, dt, save_every, nrhs)
 
 
 def _events(time: np.ndarray, states: np.ndarray, outputs: np.ndarray,
@@ -183,8 +184,8 @@ def simulate(vehicle: Vehicle | str | Path, inputs: Inputs | None = None, t_end:
     (``dt``, default 1 ms); ``"dopri5"`` the compiled adaptive Dormand–Prince 5(4)
     (:mod:`vdyn.sim.adaptive`, scipy's RK45 algorithm without Python per step; inputs resolved to
     ``dt/2``); any of :data:`IVP_METHODS` uses scipy's ``solve_ivp``. The adaptive methods
-    control the error with ``rtol``, ``atol`` and save on the grid of ``dt * save_every``. A run that diverges or leaves the
-    model's range stops early and keeps what was computed (``result.status``); validity events
+    control the error with ``rtol``, ``atol`` and save on the grid of ``dt * save_every``. A
+    run that diverges or leaves the model's range stops early and keeps what was computed (``result.status``); validity events
     (wheel lift, large angles, low speed) are listed in ``result.events``.
     """
     veh = _vehicle(vehicle)
