@@ -28,8 +28,8 @@ from vdyn.sim.adaptive import dopri5_loop
 from vdyn.sim.integrate import rk4_loop
 from vdyn.sim.result import SimulationResult
 from vdyn.sim.simulate import (
-    MAX_RHS, _events, equilibrium_state, finish_dopri5, finish_rk4, layout_for, model_for,
-    save_times,
+    COMPILED_METHODS, MAX_RHS, _events, check_integration, equilibrium_state, finish_dopri5,
+    finish_rk4, layout_for, model_for, save_times,
 )
 from vdyn.tyres.registry import TyreSpecError
 from vdyn.vehicle.packed import ModelOptions
@@ -65,15 +65,10 @@ class RunSettings:
     atol: float = 1e-8
 
     def __post_init__(self) -> None:
-        if not (math.isfinite(self.dt) and 0 < self.dt <= 0.05):
-            raise ValueError(f"dt = {self.dt!r} s: must be in (0, 0.05]")
-        if self.method not in ("rk4", "dopri5"):
-            raise ValueError(f"method = {self.method!r}: use 'rk4' or 'dopri5'")
-        if not (self.rtol > 0 and self.atol > 0 and math.isfinite(self.rtol)
-                and math.isfinite(self.atol)):
-            raise ValueError(f"rtol = {self.rtol!r}, atol = {self.atol!r}: must be positive")
-        if not (isinstance(self.save_every, int) and self.save_every >= 1):
-            raise ValueError(f"save_every = {self.save_every!r}: must be an integer ≥ 1")
+        # the checks of vdyn.simulate, limited to the compiled methods (SimulationError is a
+        # ValueError)
+        check_integration(self.dt, self.save_every, self.method, self.rtol, self.atol,
+                          COMPILED_METHODS)
 
 
 @dataclass(kw_only=True)

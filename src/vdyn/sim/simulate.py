@@ -136,6 +136,20 @@ def finish_rk4(raw: tuple, utab: np.ndarray, dt: float, save_every: int) -> tupl
     return _finish(states, outputs, nsave, status, done * dt, utab, dt, save_every, 4 * done + 1)
 
 
+def check_integration(dt: float, save_every: int, method: str, rtol: float, atol: float,
+                      methods: tuple[str, ...] = COMPILED_METHODS + IVP_METHODS) -> None:
+    """Reject integration settings that cannot run (:class:`SimulationError`, a ValueError)."""
+    if not (math.isfinite(dt) and 0 < dt <= 0.05):
+        raise SimulationError(f"dt = {dt!r} s: must be in (0, 0.05]")
+    if not (isinstance(save_every, int) and save_every >= 1):
+        raise SimulationError(f"save_every = {save_every!r}: must be an integer ≥ 1")
+    if method not in methods:
+        raise SimulationError(f"method = {method!r}: use one of {methods}")
+    if method != "rk4" and not (math.isfinite(rtol) and rtol > 0 and math.isfinite(atol)
+                                and atol > 0):
+        raise SimulationError(f"rtol = {rtol!r}, atol = {atol!r}: must be positive and finite")
+
+
 def save_times(nsteps: int, dt: float, save_every: int) -> np.ndarray:
     """The output grid of an adaptive run: every ``save_every`` steps of ``dt``."""
     return np.arange(0, nsteps + 1, save_every) * dt
@@ -192,16 +206,7 @@ def simulate(vehicle: Vehicle | str | Path, inputs: Inputs | None = None, t_end:
     inputs = inputs if inputs is not None else Inputs()
     if not (isinstance(t_end, (int, float)) and math.isfinite(t_end) and t_end > 0):
         raise SimulationError(f"t_end = {t_end!r} s: must be a positive finite number")
-    if not (math.isfinite(dt) and 0 < dt <= 0.05):
-        raise SimulationError(f"dt = {dt!r} s: must be in (0, 0.05]")
-    if not (isinstance(save_every, int) and save_every >= 1):
-        raise SimulationError(f"save_every = {save_every!r}: must be an integer ≥ 1")
-    if method not in COMPILED_METHODS and method not in IVP_METHODS:
-        raise SimulationError(f"method = {method!r}: use one of {COMPILED_METHODS} (compiled) "
-                              f"or of {IVP_METHODS} (scipy)")
-    if method != "rk4" and not (math.isfinite(rtol) and rtol > 0 and math.isfinite(atol)
-                                and atol > 0):
-        raise SimulationError(f"rtol = {rtol!r}, atol = {atol!r}: must be positive and finite")
+    check_integration(dt, save_every, method, rtol, atol)
     pm = model_for(veh, fidelity, options)
     layout = layout_for(pm.options)
     nsteps = int(round(t_end / dt))
