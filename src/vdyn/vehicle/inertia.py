@@ -44,9 +44,10 @@ def inertia_row(pv, s, i):
     ka = side * aj * pv[P_MU]  # coefficient of a_lat
     kg = side * pv[P_GZ + j] * pv[P_IU]  # coefficient of γ̈
     r = s[S_R]
-    alat0 = s[S_U] * r
-    if pv[P_OPT_LAGR] > 0.5:
-        alat0 -= r * r * (side * pv[P_T0 + j] + side * aj * zj + bj * s[S_PHI])
+    # multiplied by the 0/1 option rather than branched on: this row is inlined a dozen times
+    # per evaluation, and the branch cost 10 % of a right-hand side (measured)
+    alat0 = s[S_U] * r - pv[P_OPT_LAGR] * r * r * (side * pv[P_T0 + j] + side * aj * zj
+                                                    + bj * s[S_PHI])
     jz = ka * side * aj + kg * side * pv[P_GZ + j]  # per ζ̈_j
     return (0.0, ka, ka * xi, jz, jz * dz, ka * bj + kg * pv[P_GP + j], ka * alat0)
 

@@ -56,12 +56,9 @@ def strut_force(pv, tab, j, c, cdot):
     else:
         fs = table_eval(tab, T_SPRING + j, nsp, c)
     travel = c - pv[P_DL + j]
-    over = travel - pv[P_BS_CLEAR + j]
-    if over > 0.0:
-        fs += pv[P_BS_RATE + j] * over
-    under = -travel - pv[P_RB_CLEAR + j]
-    if under > 0.0:
-        fs -= pv[P_RB_RATE + j] * under
+    # stops beyond their clearances (no branches: selects, on the hot path of every evaluation)
+    fs += pv[P_BS_RATE + j] * max(travel - pv[P_BS_CLEAR + j], 0.0)
+    fs -= pv[P_RB_RATE + j] * max(-travel - pv[P_RB_CLEAR + j], 0.0)
     nd = int(pv[P_NDAMPER + j])
     if nd == 0:
         fd = pv[P_H + j] * cdot
