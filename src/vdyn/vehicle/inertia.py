@@ -87,14 +87,11 @@ def couple_inertia(s, pv, wk, M):
     for k in range(6):
         wk[W_WOLD + k] = 0.0
     for i in range(4):
-        if wk[W_FZ + i] <= 0.0:
-            continue
         side = 1.0 if i % 2 == 0 else -1.0
         j = i // 2
         xi = a if j == 0 else -b
-        h = wk[W_DFY + i] * wk[W_KF + i]
-        if h == 0.0:
-            continue
+        # a lifted wheel (F_z = 0) takes no part: h = 0 (a select, not a branch)
+        h = wk[W_DFY + i] * wk[W_KF + i] if wk[W_FZ + i] > 0.0 else 0.0
         cd = wk[W_CD + i]
         sd = wk[W_SD + i]
         fy = wk[W_FY + i]
@@ -145,8 +142,7 @@ def road_inertia(pv, uin, wk):
     """
     for i in range(4):
         hdd = uin[IN_ROAD_ACC + i]
-        if hdd != 0.0:
-            j = i // 2
-            mj = pv[P_MU] * pv[P_AW + j] ** 2 + pv[P_IU] * pv[P_GZ + j] ** 2
-            wk[W_F + 3] -= mj * hdd
-            wk[W_F + 4] -= mj * hdd * (-pv[P_A] if j == 0 else pv[P_B])
+        j = i // 2
+        mj = pv[P_MU] * pv[P_AW + j] ** 2 + pv[P_IU] * pv[P_GZ + j] ** 2
+        wk[W_F + 3] -= mj * hdd
+        wk[W_F + 4] -= mj * hdd * (-pv[P_A] if j == 0 else pv[P_B])
