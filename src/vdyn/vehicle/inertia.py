@@ -15,7 +15,7 @@ from vdyn.vehicle.packed import (
 )
 from vdyn.vehicle.solve6 import solve6
 from vdyn.vehicle.work import (
-    W_CD, W_DFY, W_F, W_FY, W_FZ, W_IUSED, W_KF, W_MZ, W_SD, W_W, W_WOLD,
+    W_CD, W_DFY, W_F, W_FY, W_FZ, W_IUSED, W_JROW, W_KF, W_MZ, W_SD, W_W, W_WOLD,
 )
 
 
@@ -61,6 +61,32 @@ def inertia(pv, wk, s, i):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
+def store_inertia_rows(pv, s, wk):
+    """The four wheels' rows of :func:`inertia_row` (J_1 … J_5, c; J_0 = 0) into wk[W_JROW:].
+    They depend on the state only, so an evaluation computes them once (they were computed
+    three times per wheel before: 3 % of a right-hand side)."""
+    for i in range(4):
+        _, j1, j2, j3, j4, j5, c = inertia_row(pv, s, i)
+        base = W_JROW + 6 * i
+        wk[base] = j1
+        wk[base + 1] = j2
+        wk[base + 2] = j3
+        wk[base + 3] = j4
+        wk[base + 4] = j5
+        wk[base + 5] = c
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def stored_inertia(wk, i):
+    """I_i at the accelerations in wk[W_W:] from the rows of :func:`store_inertia_rows`: the
+    sum of :func:`inertia` term by term without its zero J_0 u̇ term (bit-identical)."""
+    base = W_JROW + 6 * i
+    return (wk[base + 5] + wk[base] * wk[W_W + 1] + wk[base + 1] * wk[W_W + 2]
+            + wk[base + 2] * wk[W_W + 3] + wk[base + 3] * wk[W_W + 4]
+            + wk[base + 4] * wk[W_W + 5])
+
+
+@njit(cache=True, error_model="numpy", inline="always")
 def _update_row(M, wk, row, hg, ri, j1, j2, j3, j4, j5):
     """Row ``row`` of M −= h g Jᵀ and of the right-hand side += h g r (one wheel)."""
     wk[W_WOLD + row] += hg * ri
@@ -74,7 +100,8 @@ def _update_row(M, wk, row, hg, ri, j1, j2, j3, j4, j5):
 @njit(cache=True, error_model="numpy", inline="always")
 def couple_inertia(s, pv, wk, M):
     """Solve the load-inertia coupling directly (spec §9.1 step 5, "one Newton step on the
-    10-unknown system [w, F_z] using the linearity of I_i in w").
+    10-unknown system [w, F_z] using the linearity of I_i in w"). Needs the rows of
+    :func:`store_inertia_rows` for the state ``s`` in ``wk``.
 
     With the tyres linearised at the loads just solved (ΔY'_i = ∂Y'/∂F_z k_i ΔI_i, ΔN_i/N_i =
     ΔY'_i/Y'_i), the generalised forces change by Σ_i g_i ΔY'_i, so the accelerations satisfy
@@ -103,9 +130,13 @@ def couple_inertia(s, pv, wk, M):
         g3 = side * yz * cd
         g4 = -xi * side * yz * cd - lever * sd
         g5 = pv[P_YP + j] * cd
-        j0, j1, j2, j3, j4, j5, c = inertia_row(pv, s, i)
-        ri = (c + j0 * wk[W_W] + j1 * wk[W_W + 1] + j2 * wk[W_W + 2] + j3 * wk[W_W + 3]
-              + j4 * wk[W_W + 4] + j5 * wk[W_W + 5]) - wk[W_IUSED + i]
+        base = W_JROW + 6 * i  # the rows of store_inertia_rows, this evaluation's state
+        j1 = wk[base]
+        j2 = wk[base + 1]
+        j3 = wk[base + 2]
+        j4 = wk[base + 3]
+        j5 = wk[base + 4]
+        ri = stored_inertia(wk, i) - wk[W_IUSED + i]
         # row by row, written out (J_i0 = 0: the loads do not depend on u̇)
         _update_row(M, wk, 0, h * g0, ri, j1, j2, j3, j4, j5)
         _update_row(M, wk, 1, h * g1, ri, j1, j2, j3, j4, j5)
@@ -118,7 +149,7 @@ def couple_inertia(s, pv, wk, M):
         wk[W_W + k] += wk[W_WOLD + k]
     drift = 0.0
     for i in range(4):
-        inew = inertia(pv, wk, s, i)
+        inew = stored_inertia(wk, i)
         dfz = wk[W_KF + i] * (inew - wk[W_IUSED + i])
         wk[W_IUSED + i] = inew
         if wk[W_FZ + i] > 0.0:

@@ -72,7 +72,8 @@ from vdyn.sim.layout import (
 from vdyn.tyres.kernel import relaxation_length_kernel, tyre_kernel
 from vdyn.vehicle.aero import aero_forces
 from vdyn.vehicle.eom import (G_FX, G_FY, G_QPHI, G_QPSI, G_QTHETA, G_QZ, assemble, solve_block)
-from vdyn.vehicle.inertia import couple_inertia, inertia, road_inertia
+from vdyn.vehicle.inertia import (couple_inertia, inertia, road_inertia, store_inertia_rows,
+                                  stored_inertia)
 from vdyn.vehicle.kinematics import corner
 from vdyn.vehicle.loads import softplus, solve_wheel_load
 from vdyn.vehicle.packed import (
@@ -291,8 +292,10 @@ def evaluate(s, uin, pv, tp, tab, fzw, wk, M, ds, out, fill_out):
     accept = pv[P_OPT_ACCEPT]
     tp0 = tp[0]  # views made once per evaluation (each costs atomic reference counting)
     tp1 = tp[1]
+    if use_inertia:
+        store_inertia_rows(pv, s, wk)
     for i in range(4):
-        wk[W_IUSED + i] = inertia(pv, wk, s, i) if use_inertia else 0.0
+        wk[W_IUSED + i] = stored_inertia(wk, i) if use_inertia else 0.0
         if use_inertia and uin[IN_ROAD_ACC + i] != 0.0:  # s A m_u (s A ḧ) + s Gz I_u (s Gz ḧ)
             j = i // 2
             wk[W_F0 + i] += (pv[P_MU] * pv[P_AW + j] ** 2 + pv[P_IU] * pv[P_GZ + j] ** 2) * \

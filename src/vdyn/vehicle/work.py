@@ -17,7 +17,8 @@ W_GEN = W_F + 6  # generalised forces (6)
 W_W = W_GEN + 6  # accelerations w (6), kept as the next evaluation's warm start
 W_WOLD = W_W + 6
 W_AERO = W_WOLD + 6  # X_W, Y_W, Z_W, L_W, M_W, N_W
-WORK_SIZE = W_AERO + 6
+W_JROW = W_AERO + 6  # per wheel the inertia row J_1 … J_5 and c of the present state (4 × 6)
+WORK_SIZE = W_JROW + 24
 
 
 def new_work() -> np.ndarray:
