@@ -74,7 +74,10 @@ class RunSettings:
 @dataclass(kw_only=True)
 class InputCache:
     """Sampled input tables keyed by (manoeuvre, steering ratio, dt): variants that only change
-    the vehicle share one table (read-only)."""
+    the vehicle share one table. Nothing writes to it (the compiled loops only read their input
+    table); it stays a writable array so that the loops have the one compiled signature of
+    ``vdyn.simulate`` (a read-only array is another numba type: a second compilation of the
+    RK4 loop and its inlined model, ≈ 2 min cold)."""
 
     tables: dict = field(default_factory=dict)
 
@@ -85,7 +88,6 @@ class InputCache:
             nsteps = int(round(man.duration / dt))
             t_half = np.arange(2 * nsteps + 1) * (dt / 2)
             tab = man.inputs().sample(t_half, ratio)
-            tab.setflags(write=False)
             if len(self.tables) > 64:
                 self.tables.clear()
             self.tables[key] = tab

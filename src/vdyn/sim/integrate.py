@@ -16,7 +16,7 @@ from numba import njit
 
 from vdyn.sim.borrow import borrow, keep_alive
 from vdyn.sim.layout import N_OUTPUTS, S_PHI, S_THETA
-from vdyn.vehicle.model import evaluate
+from vdyn.vehicle.model import evaluate, evaluate_inline
 from vdyn.vehicle.work import WORK_SIZE
 
 STATUS_OK = 0
@@ -58,45 +58,63 @@ def rk4_scratch(s0, fz0):
 
 @njit(cache=True, error_model="numpy")
 def rk4_loop(s0, utab, dt, nsteps, save_every, pv, tp, tab, fz0):
-    """Integrate ``nsteps`` RK4 steps; returns (states, outputs, n_saved, status, n_done)."""
+    """Integrate ``nsteps`` RK4 steps; returns (states, outputs, n_saved, status, n_done).
+
+    The four stages run through one loop with a single, inlined right-hand-side call
+    (:func:`~vdyn.vehicle.model.evaluate_inline`): one copy of the model in the compiled loop,
+    no call overhead. Same arithmetic as :func:`rk4_advance` (bit-identical results).
+    """
     ns = s0.shape[0]
     nsave = nsteps // save_every + 1
     nin = utab.shape[1]
     states = np.empty((nsave, ns))
     outputs = np.empty((nsave, N_OUTPUTS))
-    s, k1, k2, k3, k4, tmp, wk, M, fzw, out = rk4_scratch(s0, fz0)
-    u0 = np.empty(nin)  # stage inputs, copied (no array views in the loop)
-    uh = np.empty(nin)
-    u1 = np.empty(nin)
+    s, _, _, _, _, tmp, wk, M, fzw, out = rk4_scratch(s0, fz0)
+    slopes = np.empty((4, ns))  # k1 … k4
+    stage_in = np.empty((3, nin))  # inputs at t_n, t_n + dt/2, t_n + dt (copied: no views)
     # non-owning views: no atomic reference counting in the loop (see vdyn.sim.borrow)
-    s_, k1_, k2_, k3_, k4_, tmp_ = borrow(s), borrow(k1), borrow(k2), borrow(k3), borrow(k4), \
-        borrow(tmp)
-    u0_, uh_, u1_, wk_, M_, fzw_, out_ = borrow(u0), borrow(uh), borrow(u1), borrow(wk), \
-        borrow(M), borrow(fzw), borrow(out)
+    s_, tmp_, k_, u_ = borrow(s), borrow(tmp), borrow(slopes), borrow(stage_in)
+    wk_, M_, fzw_, out_ = borrow(wk), borrow(M), borrow(fzw), borrow(out)
     pv_, tp_, tab_ = borrow(pv), borrow(tp), borrow(tab)
-    for c in range(nin):
-        u1_[c] = utab[0, c]
     isave = 0
     status = 0
     done = 0
     for n in range(nsteps + 1):
         save = n % save_every == 0
+        last = n == nsteps
         for c in range(nin):
-            u0_[c] = u1_[c]
-        evaluate(s_, u0_, pv_, tp_, tab_, fzw_, wk_, M_, k1_, out_, save)
-        if save:
-            for c in range(N_OUTPUTS):
-                outputs[isave, c] = out_[c]
-            for c in range(ns):
-                states[isave, c] = s_[c]
-            isave += 1
-        if n == nsteps:
+            u_[0, c] = utab[2 * n, c]
+            if not last:
+                u_[1, c] = utab[2 * n + 1, c]
+                u_[2, c] = utab[2 * n + 2, c]
+        for stage in range(4):
+            if stage == 0:
+                for k in range(ns):
+                    tmp_[k] = s_[k]
+            else:
+                h = dt if stage == 3 else 0.5 * dt
+                for k in range(ns):
+                    tmp_[k] = s_[k] + h * k_[stage - 1, k]
+            row = 0 if stage == 0 else (2 if stage == 3 else 1)
+            # outputs at saved steps come from the first stage, at no extra cost
+            evaluate_inline(tmp_, u_[row], pv_, tp_, tab_, fzw_, wk_, M_, k_[stage], out_,
+                            save and stage == 0)
+            if stage == 0:
+                if save:
+                    for c in range(N_OUTPUTS):
+                        outputs[isave, c] = out_[c]
+                    for c in range(ns):
+                        states[isave, c] = s_[c]
+                    isave += 1
+                if last:
+                    break
+        if last:
             break
-        for c in range(nin):
-            uh_[c] = utab[2 * n + 1, c]
-            u1_[c] = utab[2 * n + 2, c]
-        ok = rk4_advance(s_, k1_, uh_, u1_, dt, pv_, tp_, tab_, fzw_, wk_, M_, k2_, k3_, k4_,
-                         tmp_, out_)
+        ok = True
+        for k in range(ns):
+            s_[k] += dt / 6.0 * (k_[0, k] + 2.0 * k_[1, k] + 2.0 * k_[2, k] + k_[3, k])
+            if not math.isfinite(s_[k]):
+                ok = False
         done = n + 1
         if not ok:
             status = 1
@@ -104,7 +122,7 @@ def rk4_loop(s0, utab, dt, nsteps, save_every, pv, tp, tab, fz0):
         if abs(s_[S_PHI]) > 1.0 or abs(s_[S_THETA]) > 1.0:
             status = 2
             break
-    keep_alive(s, k1, k2, k3, k4, tmp, u0, uh, u1, wk, M, fzw, out)
+    keep_alive(s, tmp, slopes, stage_in, wk, M, fzw, out)
     return states, outputs, isave, status, done
 
 
