@@ -171,13 +171,13 @@ def closed_loop_rk4(s0, utab, vref, dt, nsteps, save_every, pv, tp, tab, fz0, px
                 uu[IN_WIND_DIR] = gust[2]
         save = n % save_every == 0
         if save:
-            evaluate(s_, ua_, pv_, tp_, tab_, fzw_, wk_, M_, k1_, dummy_, True)
+            evaluate(s_, ua_, pv_, tp_, tab_, fzw_, wk_, M_, k1_, dummy_, np.bool_(True))
             outputs[isave, :] = dummy_
             states[isave, :] = s_
             applied[isave, :] = ua_
             isave += 1
         else:
-            evaluate(s_, ua_, pv_, tp_, tab_, fzw_, wk_, M_, k1_, dummy_, False)
+            evaluate(s_, ua_, pv_, tp_, tab_, fzw_, wk_, M_, k1_, dummy_, np.bool_(False))
         if n == nsteps:
             break
         if not rk4_advance(s_, k1_, ub_, uc_, dt, pv_, tp_, tab_, fzw_, wk_, M_, k2_, k3_, k4_,

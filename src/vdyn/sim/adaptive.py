@@ -117,7 +117,7 @@ def dopri5_loop(s0, utab, du, t_save, rtol, atol, max_step, max_rhs, pv, tp, tab
     k6 = K_[6]
     # t = 0: the first slope and the first saved point
     inputs_at(utab, du, 0.0, u_)
-    evaluate(y_, u_, pv_, tp_, tab_, fzw_, wk_, M_, k0, out_, True)
+    evaluate(y_, u_, pv_, tp_, tab_, fzw_, wk_, M_, k0, out_, np.bool_(True))
     nfev = 1
     for c in range(ns):
         states[0, c] = y_[c]
@@ -134,7 +134,7 @@ def dopri5_loop(s0, utab, du, t_save, rtol, atol, max_step, max_rhs, pv, tp, tab
     for c in range(ns):
         ytmp_[c] = y_[c] + h0 * k0[c]
     inputs_at(utab, du, h0, u_)
-    evaluate(ytmp_, u_, pv_, tp_, tab_, fzw_, wk_, M_, k6, out_, False)
+    evaluate(ytmp_, u_, pv_, tp_, tab_, fzw_, wk_, M_, k6, out_, np.bool_(False))
     nfev += 1
     for c in range(ns):
         ytmp_[c] = k6[c] - k0[c]
@@ -165,14 +165,14 @@ def dopri5_loop(s0, utab, du, t_save, rtol, atol, max_step, max_rhs, pv, tp, tab
                         dy += _A[s, m] * K_[m, c]
                     ytmp_[c] = y_[c] + h * dy
                 inputs_at(utab, du, t + _C[s] * h, u_)
-                evaluate(ytmp_, u_, pv_, tp_, tab_, fzw_, wk_, M_, K_[s], out_, False)
+                evaluate(ytmp_, u_, pv_, tp_, tab_, fzw_, wk_, M_, K_[s], out_, np.bool_(False))
             for c in range(ns):
                 dy = 0.0
                 for m in range(6):
                     dy += _B[m] * K_[m, c]
                 ynew_[c] = y_[c] + h * dy
             inputs_at(utab, du, t_new, u_)
-            evaluate(ynew_, u_, pv_, tp_, tab_, fzw_, wk_, M_, k6, out_, False)
+            evaluate(ynew_, u_, pv_, tp_, tab_, fzw_, wk_, M_, k6, out_, np.bool_(False))
             nfev += 6
             acc = 0.0
             finite = True
@@ -219,7 +219,7 @@ def dopri5_loop(s0, utab, du, t_save, rtol, atol, max_step, max_rhs, pv, tp, tab
                 ytmp_[c] = y_[c] + h * q
                 states[isave, c] = ytmp_[c]
             inputs_at(utab, du, t_save[isave], u_)
-            evaluate(ytmp_, u_, pv_, tp_, tab_, fzw_, wk_, M_, dsave_, out_, True)
+            evaluate(ytmp_, u_, pv_, tp_, tab_, fzw_, wk_, M_, dsave_, out_, np.bool_(True))
             nfev += 1
             for c in range(N_OUTPUTS):
                 outputs[isave, c] = out_[c]

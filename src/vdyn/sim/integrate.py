@@ -32,13 +32,13 @@ def rk4_advance(s, k1, uh, u1, dt, pv, tp, tab, fzw, wk, M, k2, k3, k4, tmp, out
     ns = s.shape[0]
     for k in range(ns):
         tmp[k] = s[k] + 0.5 * dt * k1[k]
-    evaluate(tmp, uh, pv, tp, tab, fzw, wk, M, k2, out, False)
+    evaluate(tmp, uh, pv, tp, tab, fzw, wk, M, k2, out, np.bool_(False))
     for k in range(ns):
         tmp[k] = s[k] + 0.5 * dt * k2[k]
-    evaluate(tmp, uh, pv, tp, tab, fzw, wk, M, k3, out, False)
+    evaluate(tmp, uh, pv, tp, tab, fzw, wk, M, k3, out, np.bool_(False))
     for k in range(ns):
         tmp[k] = s[k] + dt * k3[k]
-    evaluate(tmp, u1, pv, tp, tab, fzw, wk, M, k4, out, False)
+    evaluate(tmp, u1, pv, tp, tab, fzw, wk, M, k4, out, np.bool_(False))
     ok = True
     for k in range(ns):
         s[k] += dt / 6.0 * (k1[k] + 2.0 * k2[k] + 2.0 * k3[k] + k4[k])

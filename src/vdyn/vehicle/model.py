@@ -232,6 +232,8 @@ def evaluate(s, uin, pv, tp, tab, fzw, wk, M, ds, out, fill_out):
     """ṡ = f(s, inputs) into ``ds``; with ``fill_out`` also the output channels into ``out``.
 
     The compiled, callable form of :func:`evaluate_inline` (arguments and result as there).
+    Compiled callers pass ``fill_out`` as ``np.bool_(True/False)``: a literal True or False is a
+    numba type of its own and compiled this function once more for each (≈ 90 s cold each).
     """
     return evaluate_inline(s, uin, pv, tp, tab, fzw, wk, M, ds, out, fill_out)
 
