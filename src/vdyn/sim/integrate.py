@@ -39,8 +39,14 @@ def rk4_advance(s, k1, uh, u1, dt, pv, tp, tab, fzw, wk, M, k2, k3, k4, tmp, out
     for k in range(ns):
         tmp[k] = s[k] + dt * k3[k]
     evaluate(tmp, u1, pv, tp, tab, fzw, wk, M, k4, out, np.bool_(False))
+    return rk4_combine(s, k1, k2, k3, k4, dt)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def rk4_combine(s, k1, k2, k3, k4, dt):
+    """s += Δt/6 (k1 + 2k2 + 2k3 + k4) in place; False if the new state is not finite."""
     ok = True
-    for k in range(ns):
+    for k in range(s.shape[0]):
         s[k] += dt / 6.0 * (k1[k] + 2.0 * k2[k] + 2.0 * k3[k] + k4[k])
         if not math.isfinite(s[k]):
             ok = False
@@ -110,11 +116,7 @@ def rk4_loop(s0, utab, dt, nsteps, save_every, pv, tp, tab, fz0):
                     break
         if last:
             break
-        ok = True
-        for k in range(ns):
-            s_[k] += dt / 6.0 * (k_[0, k] + 2.0 * k_[1, k] + 2.0 * k_[2, k] + k_[3, k])
-            if not math.isfinite(s_[k]):
-                ok = False
+        ok = rk4_combine(s_, k_[0], k_[1], k_[2], k_[3], dt)
         done = n + 1
         if not ok:
             status = 1
