@@ -164,6 +164,13 @@ def couple_inertia(s, pv, wk, M):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
+def road_mass(pv, j):
+    """M_j = m_u A_j² + I_u Gz_j²: the unsprung inertia a road acceleration ḧ drives through the
+    lateral (A) and camber (Gz) motions of a wheel on axle j."""
+    return pv[P_MU] * pv[P_AW + j] ** 2 + pv[P_IU] * pv[P_GZ + j] ** 2
+
+
+@njit(cache=True, error_model="numpy", inline="always")
 def road_inertia(pv, uin, wk):
     """Unsprung inertia of wheels driven vertically by the road (non-flat road extension).
 
@@ -174,6 +181,6 @@ def road_inertia(pv, uin, wk):
     for i in range(4):
         hdd = uin[IN_ROAD_ACC + i]
         j = i // 2
-        mj = pv[P_MU] * pv[P_AW + j] ** 2 + pv[P_IU] * pv[P_GZ + j] ** 2
+        mj = road_mass(pv, j)
         wk[W_F + 3] -= mj * hdd
         wk[W_F + 4] -= mj * hdd * (-pv[P_A] if j == 0 else pv[P_B])

@@ -75,19 +75,16 @@ from vdyn.sim.layout import (
 from vdyn.tyres.kernel import relaxation_length_kernel, tyre_kernel
 from vdyn.vehicle.aero import aero_forces
 from vdyn.vehicle.eom import (G_FX, G_FY, G_QPHI, G_QPSI, G_QTHETA, G_QZ, assemble, solve_block)
-from vdyn.vehicle.inertia import (couple_inertia, inertia, road_inertia, store_inertia_rows,
-                                  stored_inertia)
+from vdyn.vehicle.inertia import (couple_inertia, inertia, road_inertia, road_mass,
+                                  store_inertia_rows, stored_inertia)
 from vdyn.vehicle.kinematics import corner
 from vdyn.vehicle.loads import softplus, solve_wheel_load
 from vdyn.vehicle.packed import (
     P_A,
-    P_AW,
     P_B,
     P_CLOW,
     P_G,
-    P_GZ,
     P_H0,
-    P_IU,
     P_IYU,
     P_CT,
     P_DT0,
@@ -311,9 +308,7 @@ def evaluate_inline(s, uin, pv, tp, tab, fzw, wk, M, ds, out, fill_out):
     for i in range(4):
         wk[W_IUSED + i] = stored_inertia(wk, i) if use_inertia else 0.0
         if use_inertia and uin[IN_ROAD_ACC + i] != 0.0:  # s A m_u (s A ḧ) + s Gz I_u (s Gz ḧ)
-            j = i // 2
-            wk[W_F0 + i] += (pv[P_MU] * pv[P_AW + j] ** 2 + pv[P_IU] * pv[P_GZ + j] ** 2) * \
-                uin[IN_ROAD_ACC + i]
+            wk[W_F0 + i] += road_mass(pv, i // 2) * uin[IN_ROAD_ACC + i]
     _tyres(pv, tp0, tp1, uin, wk, fzw)
     _generalised(s, pv, wk)
     assemble(s, wk, pv, M)
