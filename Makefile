@@ -24,6 +24,7 @@ bench: $(STAMP)
 	$(PY) benchmarks/realtime.py
 	$(PY) benchmarks/peers.py
 	$(PY) benchmarks/dask_scaling.py
+	$(PY) benchmarks/floor.py
 
 lint: $(STAMP)
 	$(VENV)/bin/ruff check src tests benchmarks examples
