@@ -13,10 +13,12 @@ $(STAMP): pyproject.toml
 	touch $(STAMP)
 
 run: $(STAMP)
+	$(VENV)/bin/vdyn warmup
 	$(VENV)/bin/vdyn suite default --out out
 	$(VENV)/bin/vdyn run-default --out out
 
 test: $(STAMP)
+	$(VENV)/bin/vdyn warmup
 	$(PY) -m pytest
 
 bench: $(STAMP)

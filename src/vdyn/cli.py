@@ -98,6 +98,13 @@ def _run_default(args: argparse.Namespace) -> int:
     return 0
 
 
+def _warmup(args: argparse.Namespace) -> int:
+    from vdyn.sim.warmup import warm_up
+
+    warm_up(args.jobs)
+    return 0
+
+
 def build_parser(argv: Sequence[str] | None = None) -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="vdyn", description="Road-vehicle dynamics (Sharp & "
                                 "Goodall 1969 model). Axes: x forward, y right, z down.")
@@ -139,6 +146,9 @@ def build_parser(argv: Sequence[str] | None = None) -> argparse.ArgumentParser:
     r = sub.add_parser("run-default", help="the main job on the built-in defaults (make run)")
     r.add_argument("--out", default="out")
     r.set_defaults(func=_run_default)
+    w = sub.add_parser("warmup", help="compile vdyn's numba code into the cache, on all cores")
+    w.add_argument("--jobs", type=int, default=None, help="processes at once (default: CPUs)")
+    w.set_defaults(func=_warmup)
     first = next((a for a in (argv or []) if not a.startswith("-")), None)
     wanted = [_PLUGINS[first]] if first in _PLUGINS else (
         [] if first in sub.choices else sorted(set(_PLUGINS.values())))
