@@ -39,3 +39,11 @@ def test_warmup_command_in_process(capsys) -> None:  # noqa: ANN001
     assert main(["warmup", "--jobs", "1"]) == 0
     out = capsys.readouterr().out
     assert "evaluate:" in out and "rk4_loop:" in out and "done in" in out
+
+
+def test_failed_compilation_process_is_reported(monkeypatch) -> None:  # noqa: ANN001
+    # two processes for targets that do not exist: each exits with an error, and the warm-up
+    # reports it with the target named instead of carrying on as if compiled
+    monkeypatch.setattr(warmup, "PHASES", (("bogus_a", "bogus_b"),))
+    with pytest.raises(warmup.WarmupError, match="(?s)compiling bogus_a failed .*unknown warm-up"):
+        warmup.warm_up(jobs=2, echo=lambda _: None)

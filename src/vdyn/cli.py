@@ -99,9 +99,13 @@ def _run_default(args: argparse.Namespace) -> int:
 
 
 def _warmup(args: argparse.Namespace) -> int:
-    from vdyn.sim.warmup import warm_up
+    from vdyn.sim.warmup import WarmupError, warm_up
 
-    warm_up(args.jobs)
+    try:
+        warm_up(args.jobs)
+    except WarmupError as exc:
+        print(f"vdyn warmup: error: {exc}", file=sys.stderr)
+        return 1
     return 0
 
 

@@ -25,11 +25,16 @@ import subprocess
 import sys
 import time
 from collections.abc import Callable, Sequence
+from typing import NoReturn
 
 import numpy as np
 
 # phase 1: independent of each other; phase 2: they call evaluate, compiled in phase 1
 PHASES: tuple[tuple[str, ...], ...] = (("evaluate", "rk4_loop"), ("dependants",))
+
+
+class WarmupError(RuntimeError):
+    """A compilation process of the warm-up failed (its error output is in the message)."""
 
 
 def _arguments() -> dict:
@@ -66,15 +71,14 @@ def target_arguments(name: str) -> tuple:
     from vdyn.sim.layout import N_OUTPUTS
     from vdyn.vehicle.work import WORK_SIZE
 
+    if name not in ("evaluate", "rk4_loop"):
+        _unknown(name)
     a = _arguments()
     pm, s0, utab, fz0 = a["pm"], a["s0"], a["utab"], a["fz0"]
     if name == "evaluate":
         return (s0, utab[0], pm.pv, pm.tp, pm.tab, fz0.copy(), np.zeros(WORK_SIZE),
                 np.zeros((6, 6)), np.empty(s0.size), np.empty(N_OUTPUTS), False)
-    if name == "rk4_loop":
-        return (s0, utab, 1e-3, 1, 1, pm.pv, pm.tp, pm.tab, fz0)
-    raise ValueError(f"unknown warm-up target {name!r}: one of "
-                     f"{[t for phase in PHASES for t in phase]}")
+    return (s0, utab, 1e-3, 1, 1, pm.pv, pm.tp, pm.tab, fz0)
 
 
 def compile_target(name: str) -> str:
@@ -97,7 +101,12 @@ def compile_target(name: str) -> str:
         vdyn.simulate(car, vdyn.Inputs(), 0.01, method="dopri5")
         closed_loop.run(car, 0.01, speed=20.0)
         return "dopri5_loop and closed_loop_rk4 ready"
-    return target_arguments(name)  # raises for an unknown name
+    _unknown(name)
+
+
+def _unknown(name: str) -> NoReturn:
+    raise ValueError(f"unknown warm-up target {name!r}: one of "
+                     f"{[t for phase in PHASES for t in phase]}")
 
 
 def warm_up(jobs: int | None = None, echo: Callable[[str], None] = print) -> float:
@@ -126,7 +135,8 @@ def warm_up(jobs: int | None = None, echo: Callable[[str], None] = print) -> flo
             for name, proc in procs.items():
                 out, err = proc.communicate()
                 if proc.returncode != 0:
-                    raise RuntimeError(f"vdyn warmup: compiling {name} failed:\n{err[-3000:]}")
+                    raise WarmupError(f"compiling {name} failed (exit status "
+                                      f"{proc.returncode}):\n{err[-3000:]}")
                 echo(f"vdyn warmup: {name}: {out.strip()} in "
                      f"{time.perf_counter() - t0:.1f} s")
     total = time.perf_counter() - t_start
@@ -142,7 +152,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     if args.target:
         print(compile_target(args.target))
         return 0
-    warm_up(args.jobs)
+    try:
+        warm_up(args.jobs)
+    except WarmupError as exc:
+        print(f"vdyn warmup: error: {exc}", file=sys.stderr)
+        return 1
     return 0
 
 
