@@ -352,6 +352,18 @@ def compile_section() -> None:
         shutil.rmtree(cache, ignore_errors=True)
     print(f"first-call compile (fresh process, empty NUMBA_CACHE_DIR): import {out[0]} s, "
           f"first simulate {out[1]} s, first sweep (nogil loop) {out[2]} s")
+    # the same compilation ahead of time, on all cores (vdyn warmup), into another empty cache
+    cache = tempfile.mkdtemp(prefix="vdyn-numba-")
+    try:
+        env = dict(os.environ, PYTHONPATH=str(ROOT / "src"), NUMBA_CACHE_DIR=cache)
+        t0 = time.perf_counter()
+        subprocess.run([sys.executable, "-m", "vdyn.sim.warmup"], env=env, capture_output=True,
+                       check=True)
+        wall = time.perf_counter() - t0
+    finally:
+        shutil.rmtree(cache, ignore_errors=True)
+    print(f"vdyn warmup (empty NUMBA_CACHE_DIR, {os.cpu_count()} CPUs): {wall:.1f} s whole "
+          f"process, after which the first simulate loads everything from the cache")
 
 
 def main() -> int:
