@@ -83,8 +83,12 @@ def test_cli_ctrl_c_keeps_finished_rows(tmp_path) -> None:
     import signal
 
     out = tmp_path / "sw"
+    # enough variants (≈ 100 s of work) that the sweep cannot finish before this process, reading
+    # the progress bar one character at a time, has seen two finished ones (on a busy machine
+    # 300 variants once did, and the test then saw exit status 0)
+    n = 2000
     cmd = [sys.executable, "-m", "vdyn.batch.cli", "sweep", "default", "--manoeuvre", "sine",
-           "--duration", "10", "--random", "300", "--seed", "1", "--vary",
+           "--duration", "10", "--random", str(n), "--seed", "1", "--vary",
            "front_spring.rate=2e4:3e4", "--metrics", "max_roll", "--out", str(out)]
     proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
                             env=_env())
@@ -92,7 +96,7 @@ def test_cli_ctrl_c_keeps_finished_rows(tmp_path) -> None:
     try:
         while proc.poll() is None:
             seen += proc.stderr.read(1)
-            m = re.findall(r"\] (\d+)/300", seen)
+            m = re.findall(rf"\] (\d+)/{n}", seen)
             if m and int(m[-1]) >= 2:
                 proc.send_signal(signal.SIGINT)
                 break
@@ -102,6 +106,6 @@ def test_cli_ctrl_c_keeps_finished_rows(tmp_path) -> None:
             proc.kill()
     assert proc.returncode == 130
     df = pd.read_parquet(out / "sweep.parquet")
-    assert len(df) == 300 and set(df["status"]) == {"ok", "cancelled"}
+    assert len(df) == n and set(df["status"]) == {"ok", "cancelled"}
     assert df.loc[df["status"] == "ok", "max_roll"].notna().all()
     assert (df["status"] == "ok").sum() >= 2

@@ -99,14 +99,9 @@ def _run_default(args: argparse.Namespace) -> int:
 
 
 def _warmup(args: argparse.Namespace) -> int:
-    from vdyn.sim.warmup import WarmupError, warm_up
+    from vdyn.sim.warmup import run
 
-    try:
-        warm_up(args.jobs)
-    except WarmupError as exc:
-        print(f"vdyn warmup: error: {exc}", file=sys.stderr)
-        return 1
-    return 0
+    return run(args.jobs)
 
 
 def build_parser(argv: Sequence[str] | None = None) -> argparse.ArgumentParser:

@@ -152,8 +152,13 @@ def main(argv: Sequence[str] | None = None) -> int:
     if args.target:
         print(compile_target(args.target))
         return 0
+    return run(args.jobs)
+
+
+def run(jobs: int | None = None) -> int:
+    """:func:`warm_up` for the command line: exit status 0, or 1 with the error on stderr."""
     try:
-        warm_up(args.jobs)
+        warm_up(jobs)
     except WarmupError as exc:
         print(f"vdyn warmup: error: {exc}", file=sys.stderr)
         return 1
