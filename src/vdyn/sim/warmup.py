@@ -41,13 +41,13 @@ def _arguments() -> dict:
     """Arguments of the types :func:`vdyn.simulate` passes, for the default vehicle, built
     without calling any compiled function."""
     import vdyn
+    from vdyn.sim.layout import S_U
     from vdyn.sim.simulate import layout_for, model_for
 
     car = vdyn.load_vehicle("default")
     pm = model_for(car)
-    n = layout_for(pm.options).size
-    s0 = np.zeros(n)
-    s0[0] = 20.0  # any finite state: the loops are compiled, not run
+    s0 = np.zeros(layout_for(pm.options).size)
+    s0[S_U] = 20.0  # any finite state: the loops are compiled, not run
     utab = vdyn.Inputs().sample(np.arange(5) * 5e-4, car.steering.ratio)
     return {"pm": pm, "s0": s0, "utab": utab, "fz0": car.derived.static_loads.copy()}
 
@@ -132,13 +132,16 @@ def warm_up(jobs: int | None = None, echo: Callable[[str], None] = print) -> flo
             procs = {name: subprocess.Popen(
                 [sys.executable, "-m", "vdyn.sim.warmup", "--target", name],
                 stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True) for name in batch}
+            # wait for every process of the batch before reporting a failure: none is left
+            # running behind the error
+            results = {name: (*proc.communicate(), time.perf_counter() - t0)
+                       for name, proc in procs.items()}
             for name, proc in procs.items():
-                out, err = proc.communicate()
+                out, err, wall = results[name]
                 if proc.returncode != 0:
                     raise WarmupError(f"compiling {name} failed (exit status "
                                       f"{proc.returncode}):\n{err[-3000:]}")
-                echo(f"vdyn warmup: {name}: {out.strip()} in "
-                     f"{time.perf_counter() - t0:.1f} s")
+                echo(f"vdyn warmup: {name}: {out.strip()} in {wall:.1f} s")
     total = time.perf_counter() - t_start
     echo(f"vdyn warmup: done in {total:.1f} s ({jobs} process{'es' if jobs > 1 else ''})")
     return total
