@@ -53,14 +53,6 @@ def inertia_row(pv, s, i):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def inertia(pv, wk, s, i):
-    """I_i at the accelerations in wk[W_W:] (see :func:`inertia_row`)."""
-    j0, j1, j2, j3, j4, j5, c = inertia_row(pv, s, i)
-    return (c + j0 * wk[W_W] + j1 * wk[W_W + 1] + j2 * wk[W_W + 2] + j3 * wk[W_W + 3]
-            + j4 * wk[W_W + 4] + j5 * wk[W_W + 5])
-
-
-@njit(cache=True, error_model="numpy", inline="always")
 def store_inertia_rows(pv, s, wk):
     """The four wheels' rows of :func:`inertia_row` (J_1 … J_5, c; J_0 = 0) into wk[W_JROW:].
     They depend on the state only, so an evaluation computes them once (they were computed
@@ -79,7 +71,7 @@ def store_inertia_rows(pv, s, wk):
 @njit(cache=True, error_model="numpy", inline="always")
 def stored_inertia(wk, i):
     """I_i at the accelerations in wk[W_W:] from the rows of :func:`store_inertia_rows`: the
-    sum of :func:`inertia` term by term without its zero J_0 u̇ term (bit-identical)."""
+    sum J_i·w + c_i term by term without its zero J_0 u̇ term."""
     base = W_JROW + 6 * i
     return (wk[base + 5] + wk[base] * wk[W_W + 1] + wk[base + 1] * wk[W_W + 2]
             + wk[base + 2] * wk[W_W + 3] + wk[base + 3] * wk[W_W + 4]

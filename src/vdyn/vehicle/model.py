@@ -75,8 +75,8 @@ from vdyn.sim.layout import (
 from vdyn.tyres.kernel import relaxation_length_kernel, tyre_kernel
 from vdyn.vehicle.aero import aero_forces
 from vdyn.vehicle.eom import (G_FX, G_FY, G_QPHI, G_QPSI, G_QTHETA, G_QZ, assemble, solve_block)
-from vdyn.vehicle.inertia import (couple_inertia, inertia, road_inertia, road_mass,
-                                  store_inertia_rows, stored_inertia)
+from vdyn.vehicle.inertia import (couple_inertia, road_inertia, road_mass, store_inertia_rows,
+                                  stored_inertia)
 from vdyn.vehicle.kinematics import corner
 from vdyn.vehicle.loads import softplus, solve_wheel_load
 from vdyn.vehicle.packed import (
@@ -303,7 +303,7 @@ def evaluate_inline(s, uin, pv, tp, tab, fzw, wk, M, ds, out, fill_out):
     accept = pv[P_OPT_ACCEPT]
     tp0 = tp[0]  # views made once per evaluation (each costs atomic reference counting)
     tp1 = tp[1]
-    if use_inertia:
+    if inertia_on:  # the rows of I_i = J_i·w + c_i, for the loads or the wheel-hop equations
         store_inertia_rows(pv, s, wk)
     for i in range(4):
         wk[W_IUSED + i] = stored_inertia(wk, i) if use_inertia else 0.0
@@ -364,7 +364,7 @@ def evaluate_inline(s, uin, pv, tp, tab, fzw, wk, M, ds, out, fill_out):
                 else wk[W_FY + i]
             net = wk[W_F0 + i] - side * pv[P_YZ + j] * lat - wk[W_FZ + i]
             if inertia_on:
-                net += inertia(pv, wk, s, i)
+                net += stored_inertia(wk, i)
             ds[shop + i] = s[shop + 4 + i]
             ds[shop + 4 + i] = uin[IN_ROAD_ACC + i] + net / pv[P_MU]
     if spin:
