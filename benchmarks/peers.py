@@ -336,6 +336,19 @@ def cli_section(repeat: int) -> None:
           f"simulate default step 80 km/h 10 s → CSV): {w:.2f} s (target < 2 s)")
 
 
+def _with_empty_cache(args: list[str]) -> tuple[str, float]:
+    """(stdout, wall time in s) of ``python ARGS`` with vdyn from src/ and an empty numba cache."""
+    cache = tempfile.mkdtemp(prefix="vdyn-numba-")
+    try:
+        env = dict(os.environ, PYTHONPATH=str(ROOT / "src"), NUMBA_CACHE_DIR=cache)
+        t0 = time.perf_counter()
+        out = subprocess.run([sys.executable, *args], env=env, capture_output=True, text=True,
+                             check=True).stdout
+        return out, time.perf_counter() - t0
+    finally:
+        shutil.rmtree(cache, ignore_errors=True)
+
+
 def compile_section() -> None:
     code = ("import time; t0 = time.perf_counter(); import vdyn; from vdyn import batch; "
             "t1 = time.perf_counter(); car = vdyn.load_vehicle('default'); "
@@ -343,25 +356,11 @@ def compile_section() -> None:
             "batch.sweep(car, batch.Straight(duration=0.01), batch.Samples(rows=[{'body."
             "sprung_mass': 800.0}]), progress=False); t3 = time.perf_counter(); "
             "print(f'{t1 - t0:.2f} {t2 - t1:.2f} {t3 - t2:.2f}')")
-    cache = tempfile.mkdtemp(prefix="vdyn-numba-")
-    try:
-        env = dict(os.environ, PYTHONPATH=str(ROOT / "src"), NUMBA_CACHE_DIR=cache)
-        out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True,
-                             text=True, check=True).stdout.split()
-    finally:
-        shutil.rmtree(cache, ignore_errors=True)
+    out = _with_empty_cache(["-c", code])[0].split()
     print(f"first-call compile (fresh process, empty NUMBA_CACHE_DIR): import {out[0]} s, "
           f"first simulate {out[1]} s, first sweep (nogil loop) {out[2]} s")
     # the same compilation ahead of time, on all cores (vdyn warmup), into another empty cache
-    cache = tempfile.mkdtemp(prefix="vdyn-numba-")
-    try:
-        env = dict(os.environ, PYTHONPATH=str(ROOT / "src"), NUMBA_CACHE_DIR=cache)
-        t0 = time.perf_counter()
-        subprocess.run([sys.executable, "-m", "vdyn.sim.warmup"], env=env, capture_output=True,
-                       check=True)
-        wall = time.perf_counter() - t0
-    finally:
-        shutil.rmtree(cache, ignore_errors=True)
+    wall = _with_empty_cache(["-m", "vdyn.sim.warmup"])[1]
     print(f"vdyn warmup (empty NUMBA_CACHE_DIR, {os.cpu_count()} CPUs): {wall:.1f} s whole "
           f"process, after which the first simulate loads everything from the cache")
 
